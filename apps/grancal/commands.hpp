@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand lives in its own cmd_<name>.cpp and registers itself on the root app.
+// A registration adds the subcommand with its options and a callback that does the work.
+#include <CLI/CLI.hpp>
+
+namespace grancal::cli {
+
+void add_probe_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+
+}  // namespace grancal::cli

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages grancal needs, if any is missing. Sourced by run.sh and test.sh.
+set -euo pipefail
+GRANCAL_PACKAGES=(
+  g++ cmake make pkg-config
+  libfmt-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev
+  libeigen3-dev libnlopt-cxx-dev libopenmpi-dev openmpi-bin
+  libsqlite3-dev libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
+)
+missing=()
+for p in "${GRANCAL_PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "grancal: installing missing Debian packages: ${missing[*]}"
+  SUDO=""
+  [ "$(id -u)" -eq 0 ] || SUDO="sudo"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi

@@ -1,0 +1,6 @@
+#pragma once
+// Physical and numerical constants (SI units throughout grancal).
+namespace grancal {
+inline constexpr double pi = 3.14159265358979323846;
+inline constexpr double standard_gravity = 9.81;  // m/s^2, as in the seed thesis's scripts
+}  // namespace grancal
