@@ -1,0 +1,18 @@
+#pragma once
+// Velocity Verlet for translation and rotation of spheres (LIGGGHTS nve/sphere, PHYSICS.md
+// "Time integration"):  v += (dt/2) F/m,  w += (dt/2) T/I,  x += dt v;  forces;  v += (dt/2) F/m,
+// w += (dt/2) T/I,  with I = (2/5) m R^2.
+#include <vector>
+
+#include "grancal/particles/particle_store.hpp"
+
+namespace grancal {
+
+// First half-kick and drift. Returns the largest squared displacement from reference[i]
+// (the positions at the last neighbour-list build), for the skin rule.
+double verlet_kick_drift(ParticleStore& p, double dt, const std::vector<Vec3>& reference);
+
+// Second half-kick with the new forces and torques.
+void verlet_kick(ParticleStore& p, double dt);
+
+}  // namespace grancal

@@ -1,0 +1,73 @@
+// Neighbour-list maintenance: the skin rule, spatial re-sorting and history carry-over.
+#include <algorithm>
+#include <numeric>
+
+#include "grancal/sim/step.hpp"
+
+namespace grancal {
+namespace {
+
+double max_radius(const ParticleStore& p) {
+  double r = 0.0;
+  for (double ri : p.radius) r = std::max(r, ri);
+  return r;
+}
+
+// Reorders every per-particle array of the state; new slot k holds old slot order[k].
+void permute_state(const Model& model, State& s, const std::vector<int>& order) {
+  s.particles.permute(order);
+  const int slots = model.wall_slots();
+  if (slots == 0) return;
+  std::vector<PairHistory> h(order.size() * static_cast<std::size_t>(slots));
+  std::vector<std::uint8_t> t(h.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    for (int q = 0; q < slots; ++q) {
+      const std::size_t from = static_cast<std::size_t>(order[k]) * slots + q, to = k * slots + q;
+      h[to] = s.wall_history[from];
+      t[to] = s.wall_touching[from];
+    }
+  s.wall_history.swap(h);
+  s.wall_touching.swap(t);
+}
+
+}  // namespace
+
+void rebuild_neighbors(const Model& model, State& s) {
+  ParticleStore& p = s.particles;
+  NeighborState& nb = s.neighbor;
+  const int n = p.size();
+  const auto slots = static_cast<std::size_t>(model.wall_slots());
+  s.wall_history.resize(static_cast<std::size_t>(n) * slots);  // particles added since: no wall history yet
+  s.wall_touching.resize(s.wall_history.size(), 0);
+
+  // 1. Remember the histories of the touching pairs, by the owner's current slot.
+  nb.carry.collect(s.pairs, p.id);
+
+  // 2. Spatial re-sort (particles of one cell contiguous) when due.
+  const double skin = model.neighbor.skin;
+  const double cell = 2.0 * max_radius(p) + skin;
+  const long max_cells = 8L * n + 1000L;
+  std::vector<int> old_slot;
+  const bool sort = model.neighbor.sort_every > 0 && nb.builds_since_sort + 1 >= model.neighbor.sort_every;
+  if (sort && n > 0) {
+    nb.grid.setup(p.x, cell, max_cells);
+    nb.grid.bin(p.x);
+    old_slot = nb.grid.order();
+    permute_state(model, s, old_slot);
+    nb.builds_since_sort = 0;
+  } else {
+    ++nb.builds_since_sort;
+  }
+
+  // 3. Bin in the current order and build the list, carrying histories over.
+  nb.grid.setup(p.x, cell, max_cells);
+  nb.grid.bin(p.x);
+  build_pair_list(p, nb.grid, skin, nb.carry, old_slot, s.pairs);
+
+  nb.x_at_build = p.x;
+  nb.max_displacement2 = 0.0;
+  nb.dirty = false;
+  ++nb.builds;
+}
+
+}  // namespace grancal

@@ -1,0 +1,26 @@
+#pragma once
+// Advancing the state. One step, in order (STYLE.md): first half of velocity Verlet;
+// rebuild neighbours if any particle moved more than half the skin (history carried over);
+// forces (gravity, particle pairs, walls); second half of velocity Verlet; health check.
+#include "grancal/model/model.hpp"
+#include "grancal/sim/state.hpp"
+
+namespace grancal {
+
+void step(const Model& model, State& state);
+void run_steps(const Model& model, State& state, std::int64_t steps);
+
+// Rebuilds the cell grid and pair list now (re-sorting the arrays when due), carrying over
+// the histories of touching pairs.
+void rebuild_neighbors(const Model& model, State& state);
+// Forces and torques on every particle at the current positions and velocities.
+void compute_forces(const Model& model, State& state);
+// Throws grancal::Error naming the particle id, step and time if any position or velocity is
+// not finite.
+void check_health(const State& state);
+
+// Kinetic energies of the particles.
+double translational_energy(const ParticleStore& p);
+double rotational_energy(const ParticleStore& p);
+
+}  // namespace grancal
