@@ -41,6 +41,7 @@ target_include_directories(grancal_options INTERFACE ${PROJECT_SOURCE_DIR}/src)
 
 add_subdirectory(src/grancal)
 add_subdirectory(apps/grancal)
+add_subdirectory(bench)
 if(GRANCAL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -23,7 +23,7 @@ grancal_module(contact     grancal_model)
 grancal_module(neighbor    grancal_particles grancal_contact OpenMP::OpenMP_CXX)
 grancal_module(mesh        grancal_core)
 grancal_module(integrate   grancal_particles grancal_model OpenMP::OpenMP_CXX)
-grancal_module(sim         grancal_neighbor grancal_contact grancal_integrate OpenMP::OpenMP_CXX)
+grancal_module(sim         grancal_neighbor grancal_contact grancal_integrate grancal_mesh OpenMP::OpenMP_CXX)
 grancal_module(probe       grancal_sim)
 grancal_module(benchmark   grancal_sim)
 # input, output and measurement

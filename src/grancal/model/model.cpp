@@ -83,6 +83,13 @@ Model compile_model(const SceneSpec& spec) {
     require_wall_pairs(w.type, what);
     m.cylinders.push_back(w);
   }
+  for (std::size_t k = 0; k < spec.meshes.size(); ++k) {
+    const MeshWall& w = spec.meshes[k];
+    const std::string what = "mesh wall '" + w.name + "'";
+    if (!w.query || !w.motion) throw ParameterError(what, "has no geometry or motion");
+    require_wall_pairs(w.type, what);
+    m.meshes.push_back(w);
+  }
   return m;
 }
 

@@ -2,6 +2,7 @@
 // The compiled scene: immutable once built. Materials, type-pair constants, contact law,
 // gravity, timestep, neighbour settings and walls. Particles and their motion are State
 // (sim/state.hpp), never Model.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,24 @@
 #include "grancal/model/pair_table.hpp"
 #include "grancal/model/walls.hpp"
 
+namespace grancal::mesh {
+class MeshQuery;
+struct MeshMotion;
+}
+
 namespace grancal {
+
+// A triangle-mesh wall: the geometry in its body frame (pose at t = 0) with its broadphase,
+// and its prescribed motion. Particles are mapped into the body frame to be tested.
+struct MeshWall {
+  std::string name;
+  std::shared_ptr<const mesh::MeshQuery> query;
+  std::shared_ptr<const mesh::MeshMotion> motion;
+  int type = 0;
+};
+
+// Per particle, at most this many mesh contacts at once (all meshes together).
+inline constexpr int max_mesh_contacts = 6;
 
 struct NeighborSettings {
   double skin = 0.0;     // Verlet skin [m]; 0 = choose 0.1 * smallest radius... set by builder
@@ -33,6 +51,7 @@ struct SceneSpec {
   NeighborSettings neighbor;
   std::vector<PlaneWall> planes;
   std::vector<CylinderWall> cylinders;
+  std::vector<MeshWall> meshes;
 };
 
 struct Model {
@@ -45,10 +64,13 @@ struct Model {
   NeighborSettings neighbor;
   std::vector<PlaneWall> planes;
   std::vector<CylinderWall> cylinders;
+  std::vector<MeshWall> meshes;
 
   int type_count() const { return static_cast<int>(materials.size()); }
   // Number of per-particle wall history slots: one per plane, three per cylinder.
   int wall_slots() const { return static_cast<int>(planes.size()) + cylinder_slots * static_cast<int>(cylinders.size()); }
+  // Walls with a load entry: planes, then cylinders, then meshes.
+  int wall_count() const { return static_cast<int>(planes.size() + cylinders.size() + meshes.size()); }
   bool has_pair(int a, int b) const { return pair_defined[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)]; }
 };
 

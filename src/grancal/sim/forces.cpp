@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include "grancal/contact/hertz_mindlin.hpp"
+#include "grancal/mesh/motion.hpp"
 #include "grancal/sim/step.hpp"
 
 namespace grancal {
@@ -117,6 +118,50 @@ inline void cylinder_contacts(const Model& model, State& s, int i, Accumulator& 
   }
 }
 
+// Particle i against every mesh wall. Each mesh contact is matched to the particle's contact
+// of the previous step on the same mesh with the closest normal direction (cos > 0.5), whose
+// history it continues; unmatched old contacts have ended.
+template <RollingModel R, bool Limit>
+inline void mesh_contacts(const Model& model, State& s, int i, Accumulator& acc, ThreadScratch& sc, int first_wall) {
+  ParticleStore& p = s.particles;
+  MeshContactSlot* slots = &s.mesh_slots[static_cast<std::size_t>(i) * max_mesh_contacts];
+  const int old_count = s.mesh_contact_count[i];
+  bool used[max_mesh_contacts] = {};
+  int count = 0;
+  const double ri = p.radius[i];
+  for (int m = 0; m < static_cast<int>(model.meshes.size()); ++m) {
+    const MeshWall& w = model.meshes[m];
+    const MeshPose& pose = s.mesh_poses[m];
+    w.query->find_contacts(pose.body_to_world.apply_inverse(p.x[i]), ri, sc.mesh_contacts);
+    for (const mesh::MeshContact& c : sc.mesh_contacts) {
+      if (count == max_mesh_contacts) {
+#pragma omp atomic
+        ++s.mesh_contact_overflow;
+        break;
+      }
+      const Vec3 en = pose.body_to_world.apply_to_direction(c.normal);
+      const Vec3 contact = pose.body_to_world.apply(c.point);
+      int best = -1;
+      double best_cos = 0.5;
+      for (int q = 0; q < old_count; ++q) {
+        if (used[q] || slots[q].mesh != m) continue;
+        const double cs = dot(slots[q].normal, en);
+        if (cs > best_cos) { best_cos = cs; best = q; }
+      }
+      MeshContactSlot& fresh = sc.matched[count++];
+      fresh.mesh = m;
+      fresh.normal = en;
+      fresh.history = {};
+      if (best >= 0) { used[best] = true; fresh.history = slots[best].history; }
+      const Vec3 wall_v = cross(pose.omega, contact - pose.axis_point) + w.motion->velocity;
+      wall_contact<R, Limit>(model, p, i, w.type, en, ri - c.distance, contact, wall_v, pose.omega, pose.axis_point,
+                             pose.axis, fresh.history, acc, first_wall + m);
+    }
+  }
+  for (int q = 0; q < count; ++q) slots[q] = sc.matched[q];
+  s.mesh_contact_count[i] = static_cast<std::uint8_t>(count);
+}
+
 // The pairs owned by particle i (PHYSICS.md contact law, sphere-sphere).
 template <RollingModel R, bool Limit>
 inline void pair_contacts(const Model& model, State& s, int i, Accumulator& acc) {
@@ -163,11 +208,19 @@ template <RollingModel R, bool Limit>
 void compute_forces_with(const Model& model, State& s) {
   ParticleStore& p = s.particles;
   const int n = p.size();
-  const int walls = static_cast<int>(model.planes.size() + model.cylinders.size());
+  const int walls = model.wall_count();
+  const int first_mesh_wall = static_cast<int>(model.planes.size() + model.cylinders.size());
+  const bool have_meshes = !model.meshes.empty();
+  s.mesh_poses.resize(model.meshes.size());
+  for (std::size_t m = 0; m < model.meshes.size(); ++m) {
+    const mesh::MeshMotion& motion = *model.meshes[m].motion;
+    s.mesh_poses[m] = {mesh::body_to_world(motion, s.time), mesh::angular_velocity(motion, s.time),
+                       mesh::axis_point_at(motion, s.time), motion.axis};
+  }
   const int threads = omp_get_max_threads();
   if (static_cast<int>(s.scratch.size()) < threads) s.scratch.resize(static_cast<std::size_t>(threads));
   s.wall_loads.assign(static_cast<std::size_t>(walls), WallLoad{});
-  const bool have_walls = walls > 0;
+  const bool have_walls = !model.planes.empty() || !model.cylinders.empty();
 #pragma omp parallel
   {
     const int tid = omp_get_thread_num();
@@ -195,6 +248,7 @@ void compute_forces_with(const Model& model, State& s) {
         plane_contacts<R, Limit>(model, s, i, acc);
         cylinder_contacts<R, Limit>(model, s, i, acc);
       }
+      if (have_meshes) mesh_contacts<R, Limit>(model, s, i, acc, sc, first_mesh_wall);
     }
     // implicit barrier: every buffer complete
 #pragma omp for schedule(static)

@@ -16,6 +16,17 @@ double max_radius(const ParticleStore& p) {
 // Reorders every per-particle array of the state; new slot k holds old slot order[k].
 void permute_state(const Model& model, State& s, const std::vector<int>& order) {
   s.particles.permute(order);
+  if (!model.meshes.empty()) {
+    std::vector<MeshContactSlot> ms(order.size() * max_mesh_contacts);
+    std::vector<std::uint8_t> mc(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      const auto from = static_cast<std::size_t>(order[k]);
+      mc[k] = s.mesh_contact_count[from];
+      for (int q = 0; q < max_mesh_contacts; ++q) ms[k * max_mesh_contacts + q] = s.mesh_slots[from * max_mesh_contacts + q];
+    }
+    s.mesh_slots.swap(ms);
+    s.mesh_contact_count.swap(mc);
+  }
   const int slots = model.wall_slots();
   if (slots == 0) return;
   std::vector<PairHistory> h(order.size() * static_cast<std::size_t>(slots));
@@ -39,6 +50,10 @@ void rebuild_neighbors(const Model& model, State& s) {
   const auto slots = static_cast<std::size_t>(model.wall_slots());
   s.wall_history.resize(static_cast<std::size_t>(n) * slots);  // particles added since: no wall history yet
   s.wall_touching.resize(s.wall_history.size(), 0);
+  if (!model.meshes.empty()) {
+    s.mesh_slots.resize(static_cast<std::size_t>(n) * max_mesh_contacts);
+    s.mesh_contact_count.resize(static_cast<std::size_t>(n), 0);
+  }
 
   // 1. Remember the histories of the touching pairs, by the owner's current slot.
   nb.carry.collect(s.pairs, p.id);

@@ -5,6 +5,9 @@
 #include <vector>
 
 #include "grancal/contact/history.hpp"
+#include "grancal/model/model.hpp"
+#include "grancal/mesh/mesh_query.hpp"
+#include "grancal/mesh/transform.hpp"
 #include "grancal/neighbor/cell_grid.hpp"
 #include "grancal/neighbor/pair_list.hpp"
 #include "grancal/particles/particle_store.hpp"
@@ -28,10 +31,29 @@ struct NeighborState {
   double max_displacement2 = 0.0;
 };
 
+// A particle's contact with a mesh wall. Mesh contacts are matched from step to step by
+// mesh and normal direction, so the history survives the contact point moving onto a
+// neighbouring triangle.
+struct MeshContactSlot {
+  Vec3 normal;        // world frame, from the wall to the particle, at the last evaluation
+  PairHistory history;
+  int mesh = -1;
+};
+
 // Per-thread accumulation buffers of the force loop (thread 0 writes the particle arrays).
 struct ThreadScratch {
   std::vector<Vec3> f, t;
   std::vector<WallLoad> walls;
+  mesh::ContactBuffer mesh_contacts;
+  MeshContactSlot matched[max_mesh_contacts];
+};
+
+// Where a mesh wall is at the current time (computed once per force evaluation).
+struct MeshPose {
+  mesh::RigidTransform body_to_world;
+  Vec3 omega;       // angular velocity vector
+  Vec3 axis_point;  // a point on the rotation axis, world frame
+  Vec3 axis;        // unit rotation axis (for the axial torque)
 };
 
 struct State {
@@ -42,7 +64,13 @@ struct State {
   // Wall contact history, slot-major per particle: entry i * wall_slots + s.
   std::vector<PairHistory> wall_history;
   std::vector<std::uint8_t> wall_touching;
-  std::vector<WallLoad> wall_loads;  // per wall: planes first, then cylinders
+  // Mesh contacts, max_mesh_contacts slots per particle: entry i * max_mesh_contacts + k,
+  // the first mesh_contact_count[i] of them in use.
+  std::vector<MeshContactSlot> mesh_slots;
+  std::vector<std::uint8_t> mesh_contact_count;
+  std::vector<MeshPose> mesh_poses;
+  std::int64_t mesh_contact_overflow = 0;  // contacts dropped because a particle had too many
+  std::vector<WallLoad> wall_loads;  // per wall: planes, then cylinders, then meshes
   NeighborState neighbor;
   std::vector<ThreadScratch> scratch;
   bool forces_valid = false;         // F and T belong to the current positions
