@@ -7,5 +7,10 @@ namespace grancal::cli {
 
 void add_probe_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_run_command(CLI::App& app);
+void add_mesh_command(CLI::App& app);
+void add_calibrate_command(CLI::App& app);
+void add_synthetic_run_command(CLI::App& app);
+void add_analyze_command(CLI::App& app);
 
 }  // namespace grancal::cli

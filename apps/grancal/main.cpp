@@ -13,6 +13,11 @@ int main(int argc, char** argv) {
 
   grancal::cli::add_probe_command(app);
   grancal::cli::add_bench_command(app);
+  grancal::cli::add_run_command(app);
+  grancal::cli::add_mesh_command(app);
+  grancal::cli::add_calibrate_command(app);
+  grancal::cli::add_synthetic_run_command(app);
+  grancal::cli::add_analyze_command(app);
 
   try {
     app.parse(argc, argv);

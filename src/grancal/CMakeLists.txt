@@ -30,6 +30,8 @@ grancal_module(benchmark   grancal_sim)
 grancal_module(spec        grancal_core tomlplusplus::tomlplusplus)
 grancal_module(io          grancal_core nlohmann_json::nlohmann_json PNG::PNG)
 grancal_module(analysis    grancal_io)
+# the rotating-drum experiment: case -> model, fill, run control, outputs
+grancal_module(drum        grancal_spec grancal_sim grancal_analysis grancal_io nlohmann_json::nlohmann_json)
 # calibration: the mathematics, then the campaign machinery around it
 grancal_module(calibration grancal_core Eigen3::Eigen NLopt::nlopt nlohmann_json::nlohmann_json)
 grancal_module(campaign    grancal_calibration grancal_spec SQLite::SQLite3 MPI::MPI_CXX nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)

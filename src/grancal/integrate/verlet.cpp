@@ -9,7 +9,7 @@ double verlet_kick_drift(ParticleStore& p, double dt, const std::vector<Vec3>& r
   const double half = 0.5 * dt;
   double max_d2 = 0.0;
   const bool track = reference.size() == p.x.size();
-#pragma omp parallel for schedule(static) reduction(max : max_d2)
+#pragma omp parallel for schedule(static) reduction(max : max_d2) if (n > 2000)
   for (int i = 0; i < n; ++i) {
     p.v[i] += p.f[i] * (half * p.inv_mass[i]);
     p.w[i] += p.t[i] * (half * p.inv_inertia[i]);
@@ -22,7 +22,7 @@ double verlet_kick_drift(ParticleStore& p, double dt, const std::vector<Vec3>& r
 void verlet_kick(ParticleStore& p, double dt) {
   const int n = p.size();
   const double half = 0.5 * dt;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 2000)
   for (int i = 0; i < n; ++i) {
     p.v[i] += p.f[i] * (half * p.inv_mass[i]);
     p.w[i] += p.t[i] * (half * p.inv_inertia[i]);

@@ -57,7 +57,7 @@ void build_pair_list(const ParticleStore& p, const CellGrid& grid, double skin, 
                      const std::vector<int>& old_slot, PairList& list) {
   const int n = p.size();
   list.offset.assign(static_cast<std::size_t>(n) + 1, 0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 500)
   for (int i = 0; i < n; ++i) {
     int count = 0;
     for_each_near(p, grid, skin, i, [&](int) { ++count; });
@@ -68,7 +68,7 @@ void build_pair_list(const ParticleStore& p, const CellGrid& grid, double skin, 
   list.partner.resize(total);
   list.history.resize(total);
   list.touching.resize(total);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (n > 500)
   for (int i = 0; i < n; ++i) {
     int k = list.offset[i];
     const int old_i = old_slot.empty() ? i : old_slot[i];

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "grancal/core/constants.hpp"
+#include "grancal/core/error.hpp"
 
 namespace grancal {
 
@@ -15,6 +16,10 @@ ParticleId ParticleStore::add(int type_, double radius_, double density, const V
 
 void ParticleStore::add_with_id(ParticleId pid, int type_, double radius_, double density, const Vec3& position,
                                 const Vec3& velocity, const Vec3& angular_velocity) {
+  require_positive("particle radius", radius_);
+  require_positive("particle density", density);
+  if (!isfinite(position) || !isfinite(velocity) || !isfinite(angular_velocity))
+    throw ParameterError("particle " + std::to_string(pid), "position and velocities must be finite");
   const double m = density * 4.0 / 3.0 * pi * radius_ * radius_ * radius_;
   id.push_back(pid);
   type.push_back(type_);

@@ -23,7 +23,7 @@ struct Accumulator {
 template <RollingModel R, bool Limit>
 inline void wall_contact(const Model& model, ParticleStore& p, int i, int wall_type, const Vec3& en, double delta,
                          const Vec3& contact, const Vec3& wall_v, const Vec3& wall_w, const Vec3& wall_ref,
-                         const Vec3& wall_axis, PairHistory& h, Accumulator& acc, int wall) {
+                         const Vec3& wall_axis, PairHistory& history, Accumulator& acc, int wall, bool update_history) {
   const double ri = p.radius[i];
   contact::Kinematics k;
   k.en = en;
@@ -35,7 +35,9 @@ inline void wall_contact(const Model& model, ParticleStore& p, int i, int wall_t
   k.vr = p.v[i] - wall_v;
   k.w_lever = p.w[i] * k.c_i;     // vtr = vt - c_i w_i x en
   k.wr = model.law.wall_rolling_relative ? p.w[i] - wall_w : p.w[i];
+  PairHistory h = history;
   const contact::Result r = contact::hertz_mindlin<R, Limit>(model.pairs(p.type[i], wall_type), k, model.dt, h);
+  if (update_history) history = h;
   acc.f[i] += r.force_i;
   acc.t[i] += r.torque_i;
   WallLoad& load = acc.walls[wall];
@@ -47,7 +49,7 @@ inline void wall_contact(const Model& model, ParticleStore& p, int i, int wall_t
 }
 
 template <RollingModel R, bool Limit>
-inline void plane_contacts(const Model& model, State& s, int i, Accumulator& acc) {
+inline void plane_contacts(const Model& model, State& s, int i, Accumulator& acc, bool update_history) {
   ParticleStore& p = s.particles;
   const int slots = model.wall_slots();
   for (int q = 0; q < static_cast<int>(model.planes.size()); ++q) {
@@ -64,12 +66,12 @@ inline void plane_contacts(const Model& model, State& s, int i, Accumulator& acc
     const Vec3 wall_w = w.normal * w.spin.omega_at(s.time);
     const Vec3 wall_v = cross(wall_w, contact - w.point);
     wall_contact<R, Limit>(model, p, i, w.type, w.normal, delta, contact, wall_v, wall_w, w.point, w.normal,
-                           s.wall_history[slot], acc, q);
+                           s.wall_history[slot], acc, q, update_history);
   }
 }
 
 template <RollingModel R, bool Limit>
-inline void cylinder_contacts(const Model& model, State& s, int i, Accumulator& acc) {
+inline void cylinder_contacts(const Model& model, State& s, int i, Accumulator& acc, bool update_history) {
   ParticleStore& p = s.particles;
   const int slots = model.wall_slots();
   const int planes = static_cast<int>(model.planes.size());
@@ -92,7 +94,7 @@ inline void cylinder_contacts(const Model& model, State& s, int i, Accumulator& 
         const Vec3 out = radial / r;
         const Vec3 contact = w.center + w.axis * axial + out * w.radius;
         wall_contact<R, Limit>(model, p, i, w.type, -out, delta, contact, cross(wall_w, contact - w.center), wall_w,
-                               w.center, w.axis, s.wall_history[slot], acc, wall);
+                               w.center, w.axis, s.wall_history[slot], acc, wall, update_history);
       } else if (s.wall_touching[slot]) {
         s.wall_touching[slot] = 0;
         s.wall_history[slot] = {};
@@ -109,7 +111,7 @@ inline void cylinder_contacts(const Model& model, State& s, int i, Accumulator& 
         const Vec3 en = w.axis * (-sign);
         const Vec3 contact = p.x[i] - en * dist;
         wall_contact<R, Limit>(model, p, i, w.type, en, delta, contact, cross(wall_w, contact - w.center), wall_w,
-                               w.center, w.axis, s.wall_history[slot], acc, wall);
+                               w.center, w.axis, s.wall_history[slot], acc, wall, update_history);
       } else if (s.wall_touching[slot]) {
         s.wall_touching[slot] = 0;
         s.wall_history[slot] = {};
@@ -122,7 +124,8 @@ inline void cylinder_contacts(const Model& model, State& s, int i, Accumulator& 
 // of the previous step on the same mesh with the closest normal direction (cos > 0.5), whose
 // history it continues; unmatched old contacts have ended.
 template <RollingModel R, bool Limit>
-inline void mesh_contacts(const Model& model, State& s, int i, Accumulator& acc, ThreadScratch& sc, int first_wall) {
+inline void mesh_contacts(const Model& model, State& s, int i, Accumulator& acc, ThreadScratch& sc, int first_wall,
+                          bool update_history) {
   ParticleStore& p = s.particles;
   MeshContactSlot* slots = &s.mesh_slots[static_cast<std::size_t>(i) * max_mesh_contacts];
   const int old_count = s.mesh_contact_count[i];
@@ -155,7 +158,7 @@ inline void mesh_contacts(const Model& model, State& s, int i, Accumulator& acc,
       if (best >= 0) { used[best] = true; fresh.history = slots[best].history; }
       const Vec3 wall_v = cross(pose.omega, contact - pose.axis_point) + w.motion->velocity;
       wall_contact<R, Limit>(model, p, i, w.type, en, ri - c.distance, contact, wall_v, pose.omega, pose.axis_point,
-                             pose.axis, fresh.history, acc, first_wall + m);
+                             pose.axis, fresh.history, acc, first_wall + m, update_history);
     }
   }
   for (int q = 0; q < count; ++q) slots[q] = sc.matched[q];
@@ -164,7 +167,7 @@ inline void mesh_contacts(const Model& model, State& s, int i, Accumulator& acc,
 
 // The pairs owned by particle i (PHYSICS.md contact law, sphere-sphere).
 template <RollingModel R, bool Limit>
-inline void pair_contacts(const Model& model, State& s, int i, Accumulator& acc) {
+inline void pair_contacts(const Model& model, State& s, int i, Accumulator& acc, bool update_history) {
   ParticleStore& p = s.particles;
   PairList& list = s.pairs;
   const Vec3 xi = p.x[i], vi = p.v[i], wi = p.w[i];
@@ -194,7 +197,9 @@ inline void pair_contacts(const Model& model, State& s, int i, Accumulator& acc)
     kin.vr = vi - p.v[j];
     kin.w_lever = wi * kin.c_i + p.w[j] * kin.c_j;
     kin.wr = wi - p.w[j];
-    const contact::Result r = contact::hertz_mindlin<R, Limit>(model.pairs(ti, p.type[j]), kin, model.dt, list.history[k]);
+    PairHistory h = list.history[k];
+    const contact::Result r = contact::hertz_mindlin<R, Limit>(model.pairs(ti, p.type[j]), kin, model.dt, h);
+    if (update_history) list.history[k] = h;
     fi += r.force_i;
     ti_sum += r.torque_i;
     acc.f[j] -= r.force_i;
@@ -205,7 +210,7 @@ inline void pair_contacts(const Model& model, State& s, int i, Accumulator& acc)
 }
 
 template <RollingModel R, bool Limit>
-void compute_forces_with(const Model& model, State& s) {
+void compute_forces_with(const Model& model, State& s, bool update_history) {
   ParticleStore& p = s.particles;
   const int n = p.size();
   const int walls = model.wall_count();
@@ -221,7 +226,7 @@ void compute_forces_with(const Model& model, State& s) {
   if (static_cast<int>(s.scratch.size()) < threads) s.scratch.resize(static_cast<std::size_t>(threads));
   s.wall_loads.assign(static_cast<std::size_t>(walls), WallLoad{});
   const bool have_walls = !model.planes.empty() || !model.cylinders.empty();
-#pragma omp parallel
+#pragma omp parallel if (n > 500)
   {
     const int tid = omp_get_thread_num();
     const int nt = omp_get_num_threads();
@@ -243,12 +248,12 @@ void compute_forces_with(const Model& model, State& s) {
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
-      pair_contacts<R, Limit>(model, s, i, acc);
+      pair_contacts<R, Limit>(model, s, i, acc, update_history);
       if (have_walls) {
-        plane_contacts<R, Limit>(model, s, i, acc);
-        cylinder_contacts<R, Limit>(model, s, i, acc);
+        plane_contacts<R, Limit>(model, s, i, acc, update_history);
+        cylinder_contacts<R, Limit>(model, s, i, acc, update_history);
       }
-      if (have_meshes) mesh_contacts<R, Limit>(model, s, i, acc, sc, first_mesh_wall);
+      if (have_meshes) mesh_contacts<R, Limit>(model, s, i, acc, sc, first_mesh_wall, update_history);
     }
     // implicit barrier: every buffer complete
 #pragma omp for schedule(static)
@@ -274,19 +279,19 @@ void compute_forces_with(const Model& model, State& s) {
 }
 
 template <RollingModel R>
-void compute_forces_rolling(const Model& model, State& s) {
-  if (model.law.limit_force) compute_forces_with<R, true>(model, s);
-  else compute_forces_with<R, false>(model, s);
+void compute_forces_rolling(const Model& model, State& s, bool update_history) {
+  if (model.law.limit_force) compute_forces_with<R, true>(model, s, update_history);
+  else compute_forces_with<R, false>(model, s, update_history);
 }
 
 }  // namespace
 
-void compute_forces(const Model& model, State& s) {
+void compute_forces(const Model& model, State& s, bool update_history) {
   if (s.neighbor.dirty) rebuild_neighbors(model, s);
   switch (model.law.rolling) {
-    case RollingModel::none: compute_forces_rolling<RollingModel::none>(model, s); break;
-    case RollingModel::cdt: compute_forces_rolling<RollingModel::cdt>(model, s); break;
-    case RollingModel::epsd2: compute_forces_rolling<RollingModel::epsd2>(model, s); break;
+    case RollingModel::none: compute_forces_rolling<RollingModel::none>(model, s, update_history); break;
+    case RollingModel::cdt: compute_forces_rolling<RollingModel::cdt>(model, s, update_history); break;
+    case RollingModel::epsd2: compute_forces_rolling<RollingModel::epsd2>(model, s, update_history); break;
   }
   s.forces_valid = true;
 }

@@ -43,6 +43,38 @@ void permute_state(const Model& model, State& s, const std::vector<int>& order) 
 
 }  // namespace
 
+namespace {
+
+// Rebuilds the list after the arrays were reordered by old_slot (new slot k = old slot
+// old_slot[k]; empty = unchanged), carrying the collected histories over.
+void relist(const Model& model, State& s, const std::vector<int>& old_slot, double cell, long max_cells) {
+  ParticleStore& p = s.particles;
+  NeighborState& nb = s.neighbor;
+  nb.grid.setup(p.x, cell, max_cells);
+  nb.grid.bin(p.x);
+  build_pair_list(p, nb.grid, model.neighbor.skin, nb.carry, old_slot, s.pairs);
+  nb.x_at_build = p.x;
+  nb.max_displacement2 = 0.0;
+  nb.dirty = false;
+  ++nb.builds;
+}
+
+}  // namespace
+
+void remove_particles(const Model& model, State& s, const std::vector<std::uint8_t>& remove) {
+  ParticleStore& p = s.particles;
+  if (s.neighbor.dirty) rebuild_neighbors(model, s);  // the list must describe the current arrays
+  s.neighbor.carry.collect(s.pairs, p.id);
+  std::vector<int> keep;
+  keep.reserve(static_cast<std::size_t>(p.size()));
+  for (int i = 0; i < p.size(); ++i)
+    if (!remove[static_cast<std::size_t>(i)]) keep.push_back(i);
+  if (static_cast<int>(keep.size()) == p.size()) return;
+  permute_state(model, s, keep);
+  relist(model, s, keep, 2.0 * max_radius(p) + model.neighbor.skin, 8L * p.size() + 1000L);
+  s.forces_valid = false;
+}
+
 void rebuild_neighbors(const Model& model, State& s) {
   ParticleStore& p = s.particles;
   NeighborState& nb = s.neighbor;
@@ -75,14 +107,7 @@ void rebuild_neighbors(const Model& model, State& s) {
   }
 
   // 3. Bin in the current order and build the list, carrying histories over.
-  nb.grid.setup(p.x, cell, max_cells);
-  nb.grid.bin(p.x);
-  build_pair_list(p, nb.grid, skin, nb.carry, old_slot, s.pairs);
-
-  nb.x_at_build = p.x;
-  nb.max_displacement2 = 0.0;
-  nb.dirty = false;
-  ++nb.builds;
+  relist(model, s, old_slot, cell, max_cells);
 }
 
 }  // namespace grancal

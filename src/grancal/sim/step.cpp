@@ -9,7 +9,7 @@
 namespace grancal {
 
 void step(const Model& model, State& s) {
-  if (!s.forces_valid) compute_forces(model, s);  // first step: forces at t = 0
+  if (!s.forces_valid) compute_forces(model, s, false);  // forces at the start, histories not advanced
   const double dt = model.dt;
   const double d2 = verlet_kick_drift(s.particles, dt, s.neighbor.x_at_build);
   s.time += dt;

@@ -13,8 +13,12 @@ void run_steps(const Model& model, State& state, std::int64_t steps);
 // Rebuilds the cell grid and pair list now (re-sorting the arrays when due), carrying over
 // the histories of touching pairs.
 void rebuild_neighbors(const Model& model, State& state);
-// Forces and torques on every particle at the current positions and velocities.
-void compute_forces(const Model& model, State& state);
+// Removes the flagged particles (remove[i] != 0), keeping every other contact's history.
+void remove_particles(const Model& model, State& state, const std::vector<std::uint8_t>& remove);
+// Forces and torques on every particle at the current positions and velocities. With
+// update_history false (the set-up evaluation before a first step, as LIGGGHTS's setup
+// pass) the contact histories are read but not advanced.
+void compute_forces(const Model& model, State& state, bool update_history = true);
 // Throws grancal::Error naming the particle id, step and time if any position or velocity is
 // not finite.
 void check_health(const State& state);

@@ -1,0 +1,46 @@
+#pragma once
+// The bed's inclination from its free surface profile (free_surface.hpp).
+//  - angle: least-squares line v = a + b u over the central part of the surface, i.e. the
+//    measured surface's u range less exclude_wall_fraction of its length at EACH end;
+//    angle = atan|b|, reported positive, with high_side = sign(b) (+1: high at +u).
+//  - upper / lower angles: the same fit on the upper and lower thirds of that central
+//    part; dynamic_deg is their mean (the thesis's dynamic angle, after Xu et al. 2010).
+//  - s_shape_deg: middle-third angle minus the mean of upper and lower (> 0 for an S or
+//    kidney-shaped surface that is steepest in the middle).
+//  - curvature: from the quadratic fit v = c0 + c1 u + c2 u^2 over the central part,
+//    kappa = 2 c2 / (1 + c1^2)^(3/2) at its midpoint (1/m; > 0 concave up), and
+//    curvature_normalized = kappa * R_drum.
+#include <cstddef>
+
+#include "grancal/analysis/free_surface.hpp"
+
+namespace grancal::analysis {
+
+struct AngleSettings {
+  double exclude_wall_fraction = 0.15;  // share of the surface length left out at each wall, [0, 0.45]
+};
+
+struct LineFit {
+  double intercept = 0, slope = 0;  // v = intercept + slope * u
+  double rms = 0;                   // rms vertical residual (m)
+  std::size_t points = 0;
+};
+
+struct AngleMeasurement {
+  double angle_deg = 0;
+  int high_side = 0;  // +1: surface higher at +u (frame.horizontal()), -1: at -u
+  double upper_deg = 0, lower_deg = 0, middle_deg = 0, dynamic_deg = 0, s_shape_deg = 0;
+  double curvature = 0, curvature_normalized = 0;
+  LineFit fit;
+  double u_from = 0, u_to = 0;  // the central part used for the fit (m)
+};
+
+// Least-squares line through (u, v) points with u in [u_from, u_to]; throws
+// grancal::Error with fewer than `min_points` points.
+LineFit fit_line(const SurfaceProfile& profile, double u_from, double u_to, std::size_t min_points = 3);
+
+// Throws grancal::Error if the central part holds fewer than 3 surface points (6 for the
+// thirds: those angles are then copies of the main angle, see the comment in angle.cpp).
+AngleMeasurement measure_angle(const SurfaceProfile& profile, double drum_radius, const AngleSettings& settings = {});
+
+}  // namespace grancal::analysis

@@ -1,0 +1,103 @@
+#include "grancal/campaign/calibrate.hpp"
+
+#include <cstdio>
+#include <thread>
+
+#include "grancal/campaign/campaign_spec.hpp"
+#include "grancal/campaign/case_check.hpp"
+#include "grancal/campaign/child_process.hpp"
+#include "grancal/campaign/driver.hpp"
+#include "grancal/campaign/executor.hpp"
+#include "grancal/campaign/mpi_executor.hpp"
+#include "grancal/campaign/report.hpp"
+#include "grancal/campaign/store.hpp"
+#include "grancal/core/error.hpp"
+#include "grancal/core/log.hpp"
+
+namespace grancal::campaign {
+namespace {
+
+struct Setup {
+  CampaignSpec spec;
+  std::filesystem::path out;
+  Store store;
+};
+
+std::filesystem::path default_out(const CalibrateOptions& o) {
+  return o.out.empty() ? std::filesystem::path(o.campaign.stem().string() + "-calibration") : o.out;
+}
+
+// Everything that can refuse the campaign happens here, before any run.
+Setup prepare(const CalibrateOptions& o) {
+  CampaignSpec spec = load_campaign(o.campaign);
+  check_case_keys(spec);
+  const std::filesystem::path out = default_out(o);
+  const std::filesystem::path db = out / "campaign.sqlite";
+  const std::string hash = definition_hash(spec);
+  if (!o.resume && std::filesystem::exists(db))
+    throw Error("'" + db.string() + "' exists already: continue it with --resume, or choose another --out");
+  if (o.resume) {
+    Store store = Store::open_for_resume(db, hash);
+    log::info("resuming campaign '{}' in {}", spec.name, out.string());
+    return {std::move(spec), out, std::move(store)};
+  }
+  std::filesystem::create_directories(out);
+  Store store = Store::create(db, spec.name, hash, spec.parameter_names());
+  log::info("campaign '{}': {} design, results in {}", spec.name, to_string(spec.design.kind), db.string());
+  return {std::move(spec), out, std::move(store)};
+}
+
+int finish(const Setup& s, const CampaignDriver& driver, bool analyse) {
+  const Progress p = driver.progress();
+  if (analyse) {
+    const nlohmann::json answer = write_answer(s.spec, s.store.runs(), s.out);
+    std::fputs(answer_table(s.spec, answer).c_str(), stdout);
+    log::info("wrote {} and {}", (s.out / "calibration.json").string(), (s.out / "runs.csv").string());
+  }
+  if (p.failed > 0) {
+    log::warn("{} runs failed (see the runs table's message column); rerun them with --resume --retry-failed", p.failed);
+    return 1;
+  }
+  return 0;
+}
+
+std::filesystem::path executable(const CalibrateOptions& o) { return o.executable.empty() ? self_executable() : o.executable; }
+
+int coordinate(const CalibrateOptions& o, const MpiSession& mpi) {
+  std::optional<Setup> setup;
+  try {
+    setup.emplace(prepare(o));
+  } catch (...) {
+    mpi.agree(false);
+    throw;
+  }
+  mpi.agree(true);
+  CampaignDriver driver(setup->spec, setup->store, setup->out, o.retry_failed);
+  if (mpi.active() && mpi.size() > 1) {
+    try {
+      run_mpi_coordinator(driver, mpi);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "grancal: error: %s\n", e.what());
+      mpi.abort(2);
+    }
+  } else {
+    const int threads = o.threads_per_run > 0 ? o.threads_per_run : setup->spec.experiment.threads_per_run;
+    const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    run_local(driver, {executable(o), plan_slots(cores, o.jobs, threads, driver.jobs_left())});
+  }
+  return finish(*setup, driver, o.analyse);
+}
+
+}  // namespace
+
+int calibrate(const CalibrateOptions& o) {
+  MpiSession mpi;
+  if (mpi.active() && mpi.rank() != 0) {  // a worker (size > 1)
+    if (!mpi.agree(false)) return 2;  // the coordinator refused the campaign and says why
+    run_mpi_worker(mpi, executable(o), worker_threads(o.threads_per_run));
+    return 0;
+  }
+  return coordinate(o, mpi);
+}
+
+}  // namespace grancal::campaign

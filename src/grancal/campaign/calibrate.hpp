@@ -1,0 +1,25 @@
+#pragma once
+// `grancal calibrate CAMPAIGN --out DIR`: checks the campaign (before any run), opens or
+// continues the results store, executes the runs locally or under MPI, then writes the
+// answer (calibration.json, runs.csv) and prints its table.
+#include <filesystem>
+
+namespace grancal::campaign {
+
+struct CalibrateOptions {
+  std::filesystem::path campaign;
+  std::filesystem::path out;        // empty: "<campaign file stem>-calibration" in the working folder
+  bool resume = false;              // continue DIR/campaign.sqlite
+  bool retry_failed = false;        // with resume: run failed runs again
+  int jobs = 0;                     // runs at once on one machine (0 = fill the cores)
+  int threads_per_run = 0;          // 0 = the campaign's setting, else chosen to fill the cores
+  bool analyse = true;              // write the answer at the end
+  std::filesystem::path executable; // empty: this binary (/proc/self/exe)
+};
+
+// Returns the process exit code (0 = every run succeeded; 1 = finished, some runs failed).
+// Throws grancal::Error / InputError on bad input, before any run and leaving an existing
+// database untouched.
+int calibrate(const CalibrateOptions& options);
+
+}  // namespace grancal::campaign

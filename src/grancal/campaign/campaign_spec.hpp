@@ -1,0 +1,98 @@
+#pragma once
+// A calibration campaign as read from its TOML file: the base case, the parameters to vary,
+// the design, the test conditions (drum speeds) with the measured angle at each, and how
+// the answer is weighted. See examples/sugar-calibration.toml for a commented example.
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace grancal::campaign {
+
+// One parameter to fit: a case key (e.g. "materials.pair.particle.particle.mu"), and keys
+// tied to it that always take the same value (e.g. the particle-wall pair's mu).
+struct Parameter {
+  std::string name;               // short name for tables and formulas ("static", "rolling")
+  std::string key;                // case key set with --set key=value
+  std::vector<std::string> tied;  // further case keys given the same value
+  std::vector<double> levels;     // full factorial levels (ascending as written)
+  double lo = 0.0, hi = 0.0;      // bounds (levels' min/max when only levels are given)
+};
+
+enum class DesignKind { full_factorial, latin_hypercube, surrogate };
+
+struct Design {
+  DesignKind kind = DesignKind::full_factorial;
+  int points = 0;               // latin hypercube: number of parameter sets
+  std::uint64_t seed = 1;       // latin hypercube and surrogate search
+  int initial_points = 8;       // surrogate search (SearchOptions)
+  int budget = 30;
+  double min_improvement = 1e-3;
+  int patience = 5;
+};
+
+// A test condition: a drum speed and the angle measured there.
+struct Condition {
+  double rpm = 0.0;
+  double angle_deg = 0.0;
+  std::optional<double> uncertainty_deg;  // 1-sigma of the measured angle
+  double weight = 1.0;
+};
+
+enum class ExperimentKind { drum, synthetic };
+
+// The synthetic experiment: a stand-in for `grancal run` with a known answer, run as a
+// child process like a drum run so that scheduling, store, resume and MPI are the same.
+struct Synthetic {
+  std::string angle_formula;        // of the parameter names and "rpm"
+  double noise_deg = 0.0;           // Gaussian noise on each run's mean angle
+  double duration_lo_s = 0.05;      // each run sleeps a duration in [lo, hi] (by run id)
+  double duration_hi_s = 0.05;
+  double settle_s = 0.0;            // duration of a --settle-only fill
+  std::string fail_when;            // optional formula: the run fails when it is > 0
+};
+
+struct Experiment {
+  ExperimentKind kind = ExperimentKind::drum;
+  int threads_per_run = 0;                  // 0 = chosen to fill the cores
+  std::optional<double> early_stop_stderr;  // degrees; passed as --early-stop-stderr
+  bool reuse_beds = true;                   // one settled fill per parameter set
+  std::string speed_key = "rotation.speed_rpm";  // the case key of the drum speed
+  Synthetic synthetic;
+};
+
+struct AnswerSettings {
+  double coverage_sigma = 1.0;
+  int region_grid = 41;
+  bool acceptable_region = true;
+};
+
+struct CampaignSpec {
+  std::filesystem::path file;               // the campaign file itself
+  std::string name;
+  std::optional<std::filesystem::path> base_case;  // resolved against the campaign's folder
+  std::uint64_t seed = 1;                   // noise seed of the synthetic experiment
+  Experiment experiment;
+  std::vector<Parameter> parameters;
+  Design design;
+  std::vector<Condition> conditions;
+  AnswerSettings answer;
+
+  std::vector<std::string> parameter_names() const;
+  std::vector<std::pair<double, double>> bounds() const;
+};
+
+// Reads and checks a campaign file. Throws grancal::InputError (file:line) for a syntax
+// error, an unknown or missing key, a wrong type, or a level outside physical bounds.
+CampaignSpec load_campaign(const std::filesystem::path& file);
+
+// A hex digest of everything that decides which runs a campaign makes and what they give
+// (experiment, base case content, parameters, design, speeds; the measurements too for a
+// surrogate design, which they steer). Stored in the results database for --resume.
+std::string definition_hash(const CampaignSpec& spec);
+
+std::string to_string(DesignKind kind);
+
+}  // namespace grancal::campaign

@@ -1,0 +1,171 @@
+#include "grancal/campaign/driver.hpp"
+
+#include <algorithm>
+
+#include "grancal/core/error.hpp"
+#include "grancal/core/log.hpp"
+
+namespace grancal::campaign {
+
+CampaignDriver::CampaignDriver(const CampaignSpec& spec, Store& store, std::filesystem::path out, bool retry_failed)
+    : spec_(spec), store_(store), out_(std::move(out)), source_(make_point_source(spec)) {
+  restore_from_store(retry_failed);
+  progress_.total = source_->planned() * static_cast<int>(spec_.conditions.size());
+  if (spec_.experiment.reuse_beds)
+    log::info("settled beds are reused: one fill per parameter set, shared by its {} speeds (the fill does not depend on "
+              "the drum speed)", spec_.conditions.size());
+}
+
+int CampaignDriver::run_number(int point, std::size_t condition) const {
+  return (point - 1) * static_cast<int>(spec_.conditions.size()) + static_cast<int>(condition) + 1;
+}
+
+void CampaignDriver::restore_from_store(bool retry_failed) {
+  for (RunRecord& r : store_.runs()) {
+    if (r.status != "ok" && retry_failed) continue;
+    (r.status == "ok" ? progress_.done : progress_.failed) += 1;
+    ++progress_.skipped;
+    stored_.emplace(r.run, std::move(r));
+  }
+  if (!stored_.empty()) log::info("resume: {} runs finished earlier are kept and not run again", stored_.size());
+  if (!source_->replays_incomplete()) return;
+  std::map<int, SetState> found;
+  for (const auto& [run, r] : stored_) {
+    SetState& s = found[r.point];
+    s.set = {r.point, r.params};
+    s.records.resize(spec_.conditions.size());
+    for (std::size_t c = 0; c < spec_.conditions.size(); ++c)
+      if (run == run_number(r.point, c)) s.records[c] = r;
+  }
+  for (auto& [point, s] : found) {
+    const bool complete = std::all_of(s.records.begin(), s.records.end(), [](const auto& r) { return r.has_value(); });
+    std::vector<RunRecord> recs;
+    for (const auto& r : s.records) if (r) recs.push_back(*r);
+    source_->restore(s.set, recs, complete);
+    s.evaluated = complete;
+    if (!complete) resumed_sets_.push_back(point);
+    sets_.emplace(point, std::move(s));
+  }
+}
+
+bool CampaignDriver::pull_set() {
+  if (!resumed_sets_.empty()) {
+    const int point = resumed_sets_.front();
+    resumed_sets_.pop_front();
+    schedule(sets_.at(point));
+    return true;
+  }
+  std::optional<ParameterSet> set = source_->next();
+  if (!set) return false;
+  SetState& s = sets_[set->point];
+  s.set = *set;
+  s.records.assign(spec_.conditions.size(), std::nullopt);
+  for (std::size_t c = 0; c < spec_.conditions.size(); ++c) {
+    auto it = stored_.find(run_number(set->point, c));
+    if (it != stored_.end()) s.records[c] = it->second;
+  }
+  schedule(s);
+  return true;
+}
+
+Job CampaignDriver::make_job(JobKind kind, const SetState& s, std::size_t condition, bool from_bed) const {
+  Job job;
+  job.kind = kind;
+  job.point = s.set.point;
+  job.params = s.set.values;
+  job.from_bed = from_bed;
+  if (kind == JobKind::settle) {
+    job.dir = bed_dir(out_, s.set.point);
+  } else {
+    job.run = run_number(s.set.point, condition);
+    job.rpm = spec_.conditions[condition].rpm;
+    job.dir = run_dir(out_, job.run);
+  }
+  job.args = job_arguments(spec_, job, out_);
+  return job;
+}
+
+void CampaignDriver::schedule(SetState& s) {
+  std::vector<std::size_t> missing;
+  for (std::size_t c = 0; c < s.records.size(); ++c) if (!s.records[c]) missing.push_back(c);
+  if (missing.empty()) {
+    check_evaluated(s);
+    return;
+  }
+  if (spec_.experiment.reuse_beds && !s.bed_ready && std::filesystem::exists(bed_file(out_, s.set.point))) {
+    s.bed_ready = true;
+    log::info("set {}: reusing the settled bed {} left by an earlier session", s.set.point, bed_file(out_, s.set.point).string());
+  }
+  if (spec_.experiment.reuse_beds && !s.bed_ready) {
+    ready_.push_back(make_job(JobKind::settle, s, 0, false));
+    return;
+  }
+  for (std::size_t c : missing) ready_.push_back(make_job(JobKind::run, s, c, spec_.experiment.reuse_beds));
+}
+
+std::optional<Job> CampaignDriver::next_job() {
+  while (ready_.empty() && pull_set()) {}
+  if (ready_.empty()) return std::nullopt;
+  Job job = std::move(ready_.front());
+  ready_.pop_front();
+  ++in_flight_;
+  progress_.running = in_flight_;
+  return job;
+}
+
+void CampaignDriver::finish(const Job& job, const JobOutcome& outcome) {
+  --in_flight_;
+  progress_.running = in_flight_;
+  SetState& s = sets_.at(job.point);
+  if (job.kind == JobKind::settle) {
+    const auto missing = std::count_if(s.records.begin(), s.records.end(), [](const auto& r) { return !r.has_value(); });
+    if (outcome.ok) {
+      s.bed_ready = true;
+      beds_saved_ += static_cast<int>(missing) - 1;
+      log::info("set {}: bed settled in {:.1f} s; its {} speeds start from it ({} fills saved so far)", s.set.point,
+                outcome.wall_s, missing, beds_saved_);
+      schedule(s);
+      return;
+    }
+    log::warn("set {}: the fill failed ({}); its runs are recorded as failed", s.set.point, outcome.message);
+    for (std::size_t c = 0; c < s.records.size(); ++c) {
+      if (s.records[c]) continue;
+      RunRecord r = record_from_outcome(make_job(JobKind::run, s, c, false), outcome);
+      r.message = "fill failed: " + outcome.message;
+      record_run(s, c, std::move(r));
+    }
+    return;
+  }
+  const auto c = static_cast<std::size_t>(job.run - run_number(job.point, 0));
+  record_run(s, c, record_from_outcome(job, outcome));
+}
+
+void CampaignDriver::record_run(SetState& s, std::size_t condition, RunRecord record) {
+  store_.record(record);
+  if (record.status == "ok") ++progress_.done;
+  else {
+    ++progress_.failed;
+    log::warn("run {} (set {}, {} rpm) failed: {}", record.run, record.point, record.rpm, record.message);
+  }
+  s.records[condition] = std::move(record);
+  check_evaluated(s);
+}
+
+void CampaignDriver::check_evaluated(SetState& s) {
+  if (s.evaluated) return;
+  if (!std::all_of(s.records.begin(), s.records.end(), [](const auto& r) { return r.has_value(); })) return;
+  s.evaluated = true;
+  std::vector<RunRecord> recs;
+  for (const auto& r : s.records) recs.push_back(*r);
+  source_->evaluated(s.set, recs);
+}
+
+bool CampaignDriver::complete() const {
+  return in_flight_ == 0 && ready_.empty() && resumed_sets_.empty() && source_->exhausted();
+}
+
+int CampaignDriver::jobs_left() const {
+  return std::max(0, progress_.total - progress_.done - progress_.failed);
+}
+
+}  // namespace grancal::campaign

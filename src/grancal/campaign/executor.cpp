@@ -1,0 +1,112 @@
+#include "grancal/campaign/executor.hpp"
+
+#include <algorithm>
+#include <thread>
+
+#include "grancal/campaign/child_process.hpp"
+#include "grancal/core/error.hpp"
+#include "grancal/core/log.hpp"
+
+namespace grancal::campaign {
+
+SlotPlan plan_slots(int cores, int jobs_wanted, int threads_wanted, int jobs_left) {
+  cores = std::max(1, cores);
+  SlotPlan p;
+  if (threads_wanted > 0 && jobs_wanted > 0) p = {jobs_wanted, threads_wanted};
+  else if (threads_wanted > 0) p = {std::max(1, cores / threads_wanted), threads_wanted};
+  else if (jobs_wanted > 0) p = {jobs_wanted, std::max(1, cores / jobs_wanted)};
+  else {
+    const int runs = std::clamp(jobs_left, 1, cores);
+    p = {runs, std::max(1, cores / runs)};
+  }
+  return p;
+}
+
+ProgressReporter::ProgressReporter(int parallel, double interval_s) : parallel_(std::max(1, parallel)), interval_s_(interval_s) {}
+
+void ProgressReporter::job_finished(double wall_s) {
+  wall_sum_ += wall_s;
+  ++jobs_finished_;
+}
+
+namespace {
+std::string duration_text(double s) {
+  const long t = static_cast<long>(s + 0.5);
+  if (t >= 3600) return fmt::format("{}h{:02d}m", t / 3600, (t % 3600) / 60);
+  if (t >= 60) return fmt::format("{}m{:02d}s", t / 60, t % 60);
+  return fmt::format("{}s", t);
+}
+}  // namespace
+
+void ProgressReporter::report(const Progress& p, int jobs_left, bool force) {
+  const auto now = std::chrono::steady_clock::now();
+  if (!force && std::chrono::duration<double>(now - last_).count() < interval_s_) return;
+  last_ = now;
+  std::string eta = "unknown";
+  if (jobs_finished_ > 0) eta = duration_text(wall_sum_ / jobs_finished_ * jobs_left / parallel_);
+  log::info("progress: {}/{} runs done, {} running, {} failed{}; ETA {}", p.done, p.total, p.running, p.failed,
+            p.skipped > 0 ? fmt::format(" ({} from earlier sessions)", p.skipped) : "", eta);
+}
+
+namespace {
+
+struct RunningJob {
+  Job job;
+  ChildProcess child;
+  std::chrono::steady_clock::time_point start;
+};
+
+RunningJob start_job(Job job, const LocalOptions& options) {
+  prepare_job(job);
+  const auto args = child_arguments(job, options.slots.threads_per_run);
+  ChildProcess child = ChildProcess::start(options.exe, args, working_dir(job) / "run.log");
+  log::debug("started {} (pid {})", job.label(), child.pid());
+  return {std::move(job), child, std::chrono::steady_clock::now()};
+}
+
+// Collects finished children; returns how many finished.
+int reap_finished(std::vector<RunningJob>& running, CampaignDriver& driver, ProgressReporter& progress) {
+  int finished = 0;
+  for (auto it = running.begin(); it != running.end();) {
+    const std::optional<int> status = it->child.poll();
+    if (!status) {
+      ++it;
+      continue;
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->start).count();
+    driver.finish(it->job, finish_job(it->job, *status, wall));
+    progress.job_finished(wall);
+    it = running.erase(it);
+    ++finished;
+  }
+  return finished;
+}
+
+}  // namespace
+
+void run_local(CampaignDriver& driver, const LocalOptions& options) {
+  log::info("running {} jobs at once, {} threads each", options.slots.runs_at_once, options.slots.threads_per_run);
+  ProgressReporter progress(options.slots.runs_at_once);
+  std::vector<RunningJob> running;
+  try {
+    while (!driver.complete()) {
+      while (static_cast<int>(running.size()) < options.slots.runs_at_once) {
+        std::optional<Job> job = driver.next_job();
+        if (!job) break;
+        running.push_back(start_job(std::move(*job), options));
+      }
+      if (running.empty()) {
+        if (driver.complete()) break;
+        throw Error("campaign stalled: no job is ready and none is running");
+      }
+      if (reap_finished(running, driver, progress) > 0) progress.report(driver.progress(), driver.jobs_left());
+      else std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  } catch (...) {
+    for (RunningJob& r : running) r.child.kill();
+    throw;
+  }
+  progress.report(driver.progress(), 0, true);
+}
+
+}  // namespace grancal::campaign

@@ -1,0 +1,44 @@
+#pragma once
+// Executing a campaign's jobs: on one machine as several child processes at once, or on a
+// cluster with MPI (rank 0 coordinates and owns the store, every other rank runs one job at
+// a time and sends back its outcome). Both drive the same CampaignDriver.
+#include <chrono>
+#include <filesystem>
+
+#include "grancal/campaign/driver.hpp"
+
+namespace grancal::campaign {
+
+// How many runs at once and how many threads each, to fill the cores: a thread count given
+// fixes the number of runs (cores / threads) and the other way round; with neither, one
+// thread per run while there are more jobs than cores, else the cores shared among them.
+struct SlotPlan {
+  int runs_at_once = 1;
+  int threads_per_run = 1;
+};
+SlotPlan plan_slots(int cores, int jobs_wanted, int threads_wanted, int jobs_left);
+
+// Prints overall progress (done, running, failed, ETA), at most every interval.
+class ProgressReporter {
+ public:
+  explicit ProgressReporter(int parallel, double interval_s = 2.0);
+  void job_finished(double wall_s);
+  void report(const Progress& p, int jobs_left, bool force = false);
+
+ private:
+  int parallel_;
+  double interval_s_;
+  double wall_sum_ = 0.0;
+  int jobs_finished_ = 0;
+  std::chrono::steady_clock::time_point last_ = {};
+};
+
+struct LocalOptions {
+  std::filesystem::path exe;  // binary the jobs are started from
+  SlotPlan slots;
+};
+
+// Runs every job as a child process, slots.runs_at_once at a time, until the driver is complete.
+void run_local(CampaignDriver& driver, const LocalOptions& options);
+
+}  // namespace grancal::campaign

@@ -1,0 +1,195 @@
+#include "grancal/campaign/job.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+
+#include "grancal/campaign/store.hpp"
+#include "grancal/core/error.hpp"
+
+namespace grancal::campaign {
+
+std::string Job::label() const {
+  return kind == JobKind::settle ? fmt::format("fill of set {}", point) : fmt::format("run {}", run);
+}
+
+nlohmann::json to_json(const Job& job) {
+  return {{"kind", job.kind == JobKind::settle ? "settle" : "run"},
+          {"run", job.run},
+          {"point", job.point},
+          {"rpm", job.rpm},
+          {"params", job.params},
+          {"from_bed", job.from_bed},
+          {"dir", job.dir.string()},
+          {"args", job.args}};
+}
+
+Job job_from_json(const nlohmann::json& j) {
+  Job job;
+  job.kind = j.at("kind").get<std::string>() == "settle" ? JobKind::settle : JobKind::run;
+  job.run = j.at("run").get<int>();
+  job.point = j.at("point").get<int>();
+  job.rpm = j.at("rpm").get<double>();
+  job.params = j.at("params").get<std::vector<double>>();
+  job.from_bed = j.at("from_bed").get<bool>();
+  job.dir = j.at("dir").get<std::string>();
+  job.args = j.at("args").get<std::vector<std::string>>();
+  return job;
+}
+
+nlohmann::json to_json(const JobOutcome& o) {
+  return {{"ok", o.ok}, {"message", o.message}, {"wall_s", o.wall_s}, {"summary", o.summary}};
+}
+
+JobOutcome outcome_from_json(const nlohmann::json& j) {
+  return {j.at("ok").get<bool>(), j.at("message").get<std::string>(), j.at("wall_s").get<double>(), j.at("summary")};
+}
+
+std::filesystem::path run_dir(const std::filesystem::path& out, int run) { return out / "runs" / fmt::format("run_{:04d}", run); }
+std::filesystem::path bed_dir(const std::filesystem::path& out, int point) { return out / "beds" / fmt::format("set_{:03d}", point); }
+std::filesystem::path bed_file(const std::filesystem::path& out, int point) { return bed_dir(out, point) / "settled_bed.bin"; }
+
+namespace {
+
+std::string number(double v) { return fmt::format("{}", v); }
+
+// Deterministic per-run numbers for the synthetic experiment, so that a resumed campaign
+// reproduces what an uninterrupted one gives (splitmix64 of seed and run).
+std::uint64_t mix(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+
+void add_parameter_settings(const CampaignSpec& spec, const Job& job, std::vector<std::string>& a) {
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    const Parameter& p = spec.parameters[i];
+    a.insert(a.end(), {"--set", p.key + "=" + number(job.params[i])});
+    for (const std::string& k : p.tied) a.insert(a.end(), {"--set", k + "=" + number(job.params[i])});
+  }
+}
+
+std::vector<std::string> drum_arguments(const CampaignSpec& spec, const Job& job, const std::filesystem::path& out) {
+  std::vector<std::string> a{"run", spec.base_case->string()};
+  add_parameter_settings(spec, job, a);
+  if (job.kind == JobKind::settle) {
+    a.push_back("--settle-only");
+    return a;
+  }
+  a.insert(a.end(), {"--set", spec.experiment.speed_key + "=" + number(job.rpm)});
+  if (job.from_bed) a.insert(a.end(), {"--from-bed", bed_file(out, job.point).string()});
+  if (spec.experiment.early_stop_stderr) a.insert(a.end(), {"--early-stop-stderr", number(*spec.experiment.early_stop_stderr)});
+  return a;
+}
+
+std::vector<std::string> synthetic_arguments(const CampaignSpec& spec, const Job& job, const std::filesystem::path& out) {
+  const Synthetic& s = spec.experiment.synthetic;
+  std::vector<std::string> a{"synthetic-run", "--angle", s.angle_formula};
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i)
+    a.insert(a.end(), {"--var", spec.parameters[i].name + "=" + number(job.params[i])});
+  if (!s.fail_when.empty()) a.insert(a.end(), {"--fail-when", s.fail_when});
+  if (job.kind == JobKind::settle) {
+    a.insert(a.end(), {"--settle-only", "--duration", number(s.settle_s)});
+    return a;
+  }
+  const std::uint64_t h = mix(spec.seed * 1000003ull + static_cast<std::uint64_t>(job.run));
+  const double frac = static_cast<double>(h >> 11) * 0x1.0p-53;
+  const double duration = s.duration_lo_s + (s.duration_hi_s - s.duration_lo_s) * frac;
+  a.insert(a.end(), {"--rpm", number(job.rpm), "--noise-deg", number(s.noise_deg), "--seed", std::to_string(h),
+                     "--duration", number(duration)});
+  if (job.from_bed) a.insert(a.end(), {"--from-bed", bed_file(out, job.point).string()});
+  return a;
+}
+
+double number_field(const nlohmann::json& j, const char* key) {
+  if (!j.contains(key) || !j[key].is_number()) throw Error(std::string("summary.json: missing number '") + key + "'");
+  return j[key].get<double>();
+}
+
+}  // namespace
+
+std::vector<std::string> job_arguments(const CampaignSpec& spec, const Job& job, const std::filesystem::path& out) {
+  return spec.experiment.kind == ExperimentKind::drum ? drum_arguments(spec, job, out) : synthetic_arguments(spec, job, out);
+}
+
+std::filesystem::path working_dir(const Job& job) {
+  return job.kind == JobKind::settle ? std::filesystem::path(job.dir.string() + ".partial") : job.dir;
+}
+
+std::vector<std::string> child_arguments(const Job& job, int threads) {
+  std::vector<std::string> a = job.args;
+  a.insert(a.end(), {"--out", working_dir(job).string(), "--threads", std::to_string(threads)});
+  return a;
+}
+
+void prepare_job(const Job& job) {
+  const std::filesystem::path dir = working_dir(job);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+}
+
+JobOutcome finish_job(const Job& job, int exit_status, double wall_s) {
+  JobOutcome o;
+  o.wall_s = wall_s;
+  const std::filesystem::path dir = working_dir(job);
+  if (exit_status != 0) {
+    o.message = exit_status > 128 ? fmt::format("killed by signal {}", exit_status - 128) : fmt::format("exit status {}", exit_status);
+    o.message += " (log: " + (dir / "run.log").string() + ")";
+    return o;
+  }
+  if (job.kind == JobKind::settle) {
+    if (!std::filesystem::exists(dir / "settled_bed.bin")) {
+      o.message = "the fill wrote no settled_bed.bin in " + dir.string();
+      return o;
+    }
+    std::filesystem::remove_all(job.dir);
+    std::filesystem::rename(dir, job.dir);
+    o.ok = true;
+    return o;
+  }
+  std::ifstream in(dir / "summary.json");
+  if (!in) {
+    o.message = "no summary.json in " + dir.string();
+    return o;
+  }
+  try {
+    o.summary = nlohmann::json::parse(in);
+    o.ok = true;
+  } catch (const nlohmann::json::exception& e) {
+    o.message = std::string("unreadable summary.json: ") + e.what();
+  }
+  return o;
+}
+
+RunRecord record_from_outcome(const Job& job, const JobOutcome& o) {
+  RunRecord r;
+  r.run = job.run;
+  r.point = job.point;
+  r.rpm = job.rpm;
+  r.params = job.params;
+  r.bed_reused = job.from_bed;
+  r.wall_s = o.wall_s;
+  r.grancal_version = GRANCAL_VERSION;
+  r.status = "failed";
+  r.message = o.message;
+  if (!o.ok) return r;
+  try {
+    const nlohmann::json& s = o.summary;
+    const nlohmann::json& a = s.at("angle_deg");
+    r.angle = {number_field(a, "mean"), number_field(a, "std"), number_field(a, "stderr"),
+               number_field(a, "upper"), number_field(a, "lower"), static_cast<int>(number_field(a, "samples"))};
+    r.regime = s.value("regime", "");
+    r.steady_from_s = s.value("steady_from_s", 0.0);
+    r.simulated_s = s.value("simulated_s", 0.0);
+    r.wall_s = s.value("wall_s", o.wall_s);
+    r.particles = s.value("particles", 0L);
+    r.lost_particles = s.value("lost_particles", 0L);
+    r.status = "ok";
+  } catch (const std::exception& e) {
+    r.message = std::string("bad summary.json: ") + e.what();
+  }
+  return r;
+}
+
+}  // namespace grancal::campaign

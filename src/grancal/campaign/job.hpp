@@ -1,0 +1,66 @@
+#pragma once
+// A job is one child process of the grancal binary: either the fill-and-settle of a
+// parameter set (`--settle-only`, its bed shared by that set's speeds) or one drum run at
+// one speed. Jobs are plain data so that the MPI coordinator can send them to workers.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "grancal/campaign/campaign_spec.hpp"
+
+namespace grancal::campaign {
+
+enum class JobKind { settle, run };
+
+struct Job {
+  JobKind kind = JobKind::run;
+  int run = 0;                        // run number (0 for a settle job)
+  int point = 0;                      // parameter set number
+  double rpm = 0.0;
+  std::vector<double> params;
+  bool from_bed = false;              // starts from the point's settled bed
+  std::filesystem::path dir;          // where the child writes (RUNDIR)
+  std::vector<std::string> args;      // the child's arguments, without --out and --threads
+
+  std::string label() const;          // "run 17" or "fill of set 4"
+};
+
+struct JobOutcome {
+  bool ok = false;
+  std::string message;                // why it failed
+  double wall_s = 0.0;                // as measured by whoever ran the child
+  nlohmann::json summary;             // RUNDIR/summary.json of a successful run
+};
+
+nlohmann::json to_json(const Job& job);
+Job job_from_json(const nlohmann::json& j);
+nlohmann::json to_json(const JobOutcome& outcome);
+JobOutcome outcome_from_json(const nlohmann::json& j);
+
+// Folder layout under the campaign's --out DIR.
+std::filesystem::path run_dir(const std::filesystem::path& out, int run);
+std::filesystem::path bed_dir(const std::filesystem::path& out, int point);
+std::filesystem::path bed_file(const std::filesystem::path& out, int point);  // bed_dir/settled_bed.bin
+
+// The child's arguments for a job of this campaign (without --out and --threads).
+std::vector<std::string> job_arguments(const CampaignSpec& spec, const Job& job, const std::filesystem::path& out);
+
+// Full argument list given to the child: args + --out + --threads.
+std::vector<std::string> child_arguments(const Job& job, int threads);
+// The folder the child writes to: the run folder, or for a fill "<bed_dir>.partial",
+// renamed to bed_dir only once the fill succeeded (a killed fill leaves no bed).
+std::filesystem::path working_dir(const Job& job);
+
+// Prepares the folder before the child starts (removes what a killed earlier try left).
+void prepare_job(const Job& job);
+// Turns the child's exit status into an outcome: reads summary.json of a run, moves a
+// finished bed into place. exit_status is the exit code, or 128 + signal number.
+JobOutcome finish_job(const Job& job, int exit_status, double wall_s);
+
+// Parses the angle statistics etc. of summary.json into a record (run, point, rpm, params
+// are taken from the job). Throws grancal::Error when a required field is missing.
+struct RunRecord;
+RunRecord record_from_outcome(const Job& job, const JobOutcome& outcome);
+
+}  // namespace grancal::campaign

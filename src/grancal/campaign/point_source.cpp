@@ -1,0 +1,68 @@
+#include "grancal/campaign/point_source.hpp"
+
+#include "grancal/calibration/design.hpp"
+#include "grancal/campaign/store.hpp"
+#include "grancal/core/error.hpp"
+
+namespace grancal::campaign {
+
+std::unique_ptr<PointSource> make_surrogate_source(const CampaignSpec& spec);  // surrogate_source.cpp
+
+namespace {
+
+std::vector<calibration::Factor> factors(const CampaignSpec& spec) {
+  std::vector<calibration::Factor> out;
+  for (const Parameter& p : spec.parameters) out.push_back({p.key, p.levels, p.lo, p.hi});
+  return out;
+}
+
+class FixedSource final : public PointSource {
+ public:
+  explicit FixedSource(std::vector<ParameterSet> sets) : sets_(std::move(sets)) {}
+  std::optional<ParameterSet> next() override {
+    if (next_ >= sets_.size()) return std::nullopt;
+    return sets_[next_++];
+  }
+  void evaluated(const ParameterSet&, const std::vector<RunRecord>&) override {}
+  bool exhausted() const override { return next_ >= sets_.size(); }
+  int planned() const override { return static_cast<int>(sets_.size()); }
+  void restore(const ParameterSet&, const std::vector<RunRecord>&, bool) override {}
+  bool replays_incomplete() const override { return false; }
+
+ private:
+  std::vector<ParameterSet> sets_;
+  std::size_t next_ = 0;
+};
+
+}  // namespace
+
+std::vector<ParameterSet> fixed_design(const CampaignSpec& spec) {
+  std::vector<calibration::DesignPoint> points;
+  if (spec.design.kind == DesignKind::full_factorial) points = calibration::full_factorial(factors(spec));
+  else if (spec.design.kind == DesignKind::latin_hypercube)
+    points = calibration::latin_hypercube(factors(spec), spec.design.points, spec.design.seed);
+  else throw Error("fixed_design: a surrogate design has no fixed parameter sets");
+  std::vector<ParameterSet> sets;
+  for (const calibration::DesignPoint& p : points) sets.push_back({p.run, p.values});
+  return sets;
+}
+
+std::optional<double> weighted_objective(const CampaignSpec& spec, const std::vector<RunRecord>& records) {
+  double sum = 0.0;
+  for (const RunRecord& r : records) {
+    if (r.status != "ok") return std::nullopt;
+    for (const Condition& c : spec.conditions) {
+      if (c.rpm != r.rpm) continue;
+      const double z = (r.angle.mean - c.angle_deg) / c.uncertainty_deg.value_or(1.0);
+      sum += c.weight * z * z;
+    }
+  }
+  return sum;
+}
+
+std::unique_ptr<PointSource> make_point_source(const CampaignSpec& spec) {
+  if (spec.design.kind == DesignKind::surrogate) return make_surrogate_source(spec);
+  return std::make_unique<FixedSource>(fixed_design(spec));
+}
+
+}  // namespace grancal::campaign

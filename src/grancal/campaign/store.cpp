@@ -1,0 +1,233 @@
+#include "grancal/campaign/store.hpp"
+
+#include <sqlite3.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "grancal/core/error.hpp"
+
+namespace grancal::campaign {
+namespace {
+
+constexpr const char* kSchema = R"sql(
+CREATE TABLE meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE runs (
+  run INTEGER PRIMARY KEY,
+  point INTEGER NOT NULL,
+  condition_rpm REAL NOT NULL,
+  parameters TEXT NOT NULL,          -- JSON object: parameter name -> value
+  status TEXT NOT NULL CHECK (status IN ('ok', 'failed')),
+  angle_mean REAL, angle_std REAL, angle_stderr REAL, angle_upper REAL, angle_lower REAL,
+  angle_samples INTEGER,
+  regime TEXT,
+  steady_from_s REAL,
+  wall_s REAL,
+  simulated_s REAL,
+  particles INTEGER,
+  lost_particles INTEGER,
+  bed_reused INTEGER NOT NULL DEFAULT 0,
+  message TEXT,
+  grancal_version TEXT NOT NULL,
+  finished_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))
+);
+)sql";
+
+void check(sqlite3* db, int rc, const std::string& what) {
+  if (rc != SQLITE_OK && rc != SQLITE_DONE && rc != SQLITE_ROW)
+    throw Error("results database: " + what + ": " + (db ? sqlite3_errmsg(db) : sqlite3_errstr(rc)));
+}
+
+void exec(sqlite3* db, const std::string& sql) {
+  char* err = nullptr;
+  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err);
+  if (rc != SQLITE_OK) {
+    std::string msg = err ? err : sqlite3_errstr(rc);
+    sqlite3_free(err);
+    throw Error("results database: " + msg);
+  }
+}
+
+sqlite3* open_db(const std::filesystem::path& file, int flags) {
+  sqlite3* db = nullptr;
+  const int rc = sqlite3_open_v2(file.c_str(), &db, flags, nullptr);
+  if (rc != SQLITE_OK) {
+    std::string msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    sqlite3_close(db);
+    throw Error("cannot open results database '" + file.string() + "': " + msg);
+  }
+  sqlite3_busy_timeout(db, 5000);
+  return db;
+}
+
+// A prepared statement, finalised on scope exit.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) { check(db, sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr), "prepare"); }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+  void bind(int i, double v) { check(db_, sqlite3_bind_double(stmt_, i, v), "bind"); }
+  void bind(int i, long v) { check(db_, sqlite3_bind_int64(stmt_, i, v), "bind"); }
+  void bind(int i, int v) { check(db_, sqlite3_bind_int(stmt_, i, v), "bind"); }
+  void bind(int i, const std::string& v) {
+    check(db_, sqlite3_bind_text(stmt_, i, v.c_str(), static_cast<int>(v.size()), SQLITE_TRANSIENT), "bind");
+  }
+  bool step() {
+    const int rc = sqlite3_step(stmt_);
+    check(db_, rc, "step");
+    return rc == SQLITE_ROW;
+  }
+  double real(int c) const { return sqlite3_column_double(stmt_, c); }
+  int integer(int c) const { return sqlite3_column_int(stmt_, c); }
+  long int64(int c) const { return static_cast<long>(sqlite3_column_int64(stmt_, c)); }
+  std::string text(int c) const {
+    const unsigned char* t = sqlite3_column_text(stmt_, c);
+    return t ? reinterpret_cast<const char*>(t) : "";
+  }
+
+ private:
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+std::string meta_value(sqlite3* db, const std::string& key) {
+  Statement s(db, "SELECT value FROM meta WHERE key = ?1");
+  s.bind(1, key);
+  return s.step() ? s.text(0) : "";
+}
+
+void set_durable_journal(sqlite3* db) {
+  exec(db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL;");
+}
+
+}  // namespace
+
+Store Store::create(const std::filesystem::path& file, const std::string& campaign_name, const std::string& definition_hash,
+                    const std::vector<std::string>& parameter_names) {
+  if (std::filesystem::exists(file))
+    throw Error("results database '" + file.string() + "' exists already: continue it with --resume, or choose another --out");
+  const std::filesystem::path tmp = file.string() + ".tmp." + std::to_string(::getpid());
+  std::filesystem::remove(tmp);
+  {
+    sqlite3* db = open_db(tmp, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+    Store building(db, tmp);
+    exec(db, "BEGIN");
+    exec(db, kSchema);
+    const std::pair<std::string, std::string> rows[] = {{"campaign_name", campaign_name},
+                                                        {"definition_hash", definition_hash},
+                                                        {"parameter_names", nlohmann::json(parameter_names).dump()},
+                                                        {"created_by", std::string("grancal ") + GRANCAL_VERSION}};
+    for (const auto& [k, v] : rows) {
+      Statement s(db, "INSERT INTO meta (key, value) VALUES (?1, ?2)");
+      s.bind(1, k);
+      s.bind(2, v);
+      s.step();
+    }
+    exec(db, "COMMIT");
+  }
+  std::filesystem::rename(tmp, file);
+  Store store(open_db(file, SQLITE_OPEN_READWRITE), file);
+  set_durable_journal(store.db_);
+  return store;
+}
+
+Store Store::open_for_resume(const std::filesystem::path& file, const std::string& definition_hash) {
+  if (!std::filesystem::exists(file)) throw Error("--resume: no results database at '" + file.string() + "'");
+  {
+    Store probe(open_db(file, SQLITE_OPEN_READONLY), file);
+    std::string stored;
+    try {
+      stored = meta_value(probe.db_, "definition_hash");
+    } catch (const Error&) {
+      throw Error("--resume: '" + file.string() + "' is not a grancal campaign database");
+    }
+    if (stored != definition_hash)
+      throw Error("--resume: '" + file.string() + "' belongs to another campaign definition (stored hash " + stored +
+                  ", this campaign " + definition_hash + "); the database was left untouched");
+  }
+  Store store(open_db(file, SQLITE_OPEN_READWRITE), file);
+  set_durable_journal(store.db_);
+  return store;
+}
+
+Store::Store(Store&& other) noexcept : db_(other.db_), file_(std::move(other.file_)) { other.db_ = nullptr; }
+Store& Store::operator=(Store&& other) noexcept {
+  if (this != &other) {
+    sqlite3_close(db_);
+    db_ = other.db_;
+    file_ = std::move(other.file_);
+    other.db_ = nullptr;
+  }
+  return *this;
+}
+Store::~Store() { sqlite3_close(db_); }
+
+void Store::record(const RunRecord& r) {
+  const std::vector<std::string> names = nlohmann::json::parse(meta_value(db_, "parameter_names")).get<std::vector<std::string>>();
+  nlohmann::json params = nlohmann::json::object();
+  for (std::size_t i = 0; i < r.params.size() && i < names.size(); ++i) params[names[i]] = r.params[i];
+  exec(db_, "BEGIN IMMEDIATE");
+  try {
+    Statement s(db_, R"sql(INSERT OR REPLACE INTO runs (run, point, condition_rpm, parameters, status,
+        angle_mean, angle_std, angle_stderr, angle_upper, angle_lower, angle_samples, regime, steady_from_s,
+        wall_s, simulated_s, particles, lost_particles, bed_reused, message, grancal_version)
+        VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20))sql");
+    s.bind(1, r.run);
+    s.bind(2, r.point);
+    s.bind(3, r.rpm);
+    s.bind(4, params.dump());
+    s.bind(5, r.status);
+    s.bind(6, r.angle.mean);
+    s.bind(7, r.angle.std);
+    s.bind(8, r.angle.stderr_);
+    s.bind(9, r.angle.upper);
+    s.bind(10, r.angle.lower);
+    s.bind(11, r.angle.samples);
+    s.bind(12, r.regime);
+    s.bind(13, r.steady_from_s);
+    s.bind(14, r.wall_s);
+    s.bind(15, r.simulated_s);
+    s.bind(16, r.particles);
+    s.bind(17, r.lost_particles);
+    s.bind(18, r.bed_reused ? 1 : 0);
+    s.bind(19, r.message);
+    s.bind(20, r.grancal_version);
+    s.step();
+  } catch (...) {
+    exec(db_, "ROLLBACK");
+    throw;
+  }
+  exec(db_, "COMMIT");
+}
+
+std::vector<RunRecord> Store::runs() const {
+  const std::vector<std::string> names = nlohmann::json::parse(meta_value(db_, "parameter_names")).get<std::vector<std::string>>();
+  Statement s(db_, R"sql(SELECT run, point, condition_rpm, parameters, status, angle_mean, angle_std, angle_stderr,
+      angle_upper, angle_lower, angle_samples, regime, steady_from_s, wall_s, simulated_s, particles, lost_particles,
+      bed_reused, message, grancal_version FROM runs ORDER BY run)sql");
+  std::vector<RunRecord> out;
+  while (s.step()) {
+    RunRecord r;
+    r.run = s.integer(0);
+    r.point = s.integer(1);
+    r.rpm = s.real(2);
+    const nlohmann::json params = nlohmann::json::parse(s.text(3));
+    for (const std::string& n : names) r.params.push_back(params.value(n, 0.0));
+    r.status = s.text(4);
+    r.angle = {s.real(5), s.real(6), s.real(7), s.real(8), s.real(9), s.integer(10)};
+    r.regime = s.text(11);
+    r.steady_from_s = s.real(12);
+    r.wall_s = s.real(13);
+    r.simulated_s = s.real(14);
+    r.particles = s.int64(15);
+    r.lost_particles = s.int64(16);
+    r.bed_reused = s.integer(17) != 0;
+    r.message = s.text(18);
+    r.grancal_version = s.text(19);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+}  // namespace grancal::campaign

@@ -1,0 +1,68 @@
+#include "grancal/campaign/synthetic.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+#include "grancal/campaign/expression.hpp"
+#include "grancal/core/atomic_file.hpp"
+#include "grancal/core/error.hpp"
+#include "grancal/core/random.hpp"
+
+namespace grancal::campaign {
+namespace {
+
+constexpr int kSamples = 25;  // angle samples a synthetic run "takes"
+
+std::vector<std::string> names(const std::map<std::string, double>& vars) {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : vars) out.push_back(k);
+  return out;
+}
+
+}  // namespace
+
+void run_synthetic(const SyntheticRun& run) {
+  const auto start = std::chrono::steady_clock::now();
+  std::map<std::string, double> vars = run.variables;
+  vars["rpm"] = run.rpm;
+  if (!run.fail_when.empty() && Expression(run.fail_when, names(vars)).evaluate(vars) > 0.0)
+    throw Error("synthetic run fails by design: '" + run.fail_when + "' > 0");
+  if (run.from_bed && !std::filesystem::exists(*run.from_bed))
+    throw Error("--from-bed: no settled bed at '" + run.from_bed->string() + "'");
+  std::this_thread::sleep_for(std::chrono::duration<double>(run.duration_s));
+  std::filesystem::create_directories(run.out);
+  if (run.settle_only) {
+    write_file_atomically(run.out / "settled_bed.bin", "synthetic settled bed\n");
+    return;
+  }
+  // Each sample is the formula plus N(0, noise); the run's mean has stderr noise/sqrt(n).
+  Random rng(run.seed);
+  const double truth = Expression(run.angle_formula, names(vars)).evaluate(vars);
+  double sum = 0.0, sum2 = 0.0;
+  for (int i = 0; i < kSamples; ++i) {
+    const double a = truth + rng.normal(0.0, run.noise_deg);
+    sum += a;
+    sum2 += a * a;
+  }
+  const double mean = sum / kSamples;
+  const double var = std::max(0.0, (sum2 - kSamples * mean * mean) / (kSamples - 1));
+  const double sd = std::sqrt(var);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const nlohmann::json summary = {
+      {"experiment", "synthetic"},
+      {"particles", 1000},
+      {"lost_particles", 0},
+      {"angle_deg", {{"mean", mean}, {"std", sd}, {"stderr", sd / std::sqrt(kSamples)}, {"upper", mean + sd},
+                     {"lower", mean - sd}, {"samples", kSamples}}},
+      {"steady_from_s", 0.5},
+      {"regime", "rolling"},
+      {"wall_s", wall},
+      {"simulated_s", 2.0},
+      {"rpm", run.rpm}};
+  write_file_atomically(run.out / "summary.json", summary.dump(2) + "\n");
+}
+
+}  // namespace grancal::campaign

@@ -1,0 +1,22 @@
+#pragma once
+// Filling: particles placed without overlap on a jittered lattice in the lowest part of the
+// drum (seconds of set-up, not simulated minutes of pouring), then settled under gravity.
+#include <cstdint>
+
+#include "grancal/drum/setup.hpp"
+#include "grancal/sim/state.hpp"
+
+namespace grancal::drum {
+
+// Places setup.particle_count particles, sizes and types drawn by number fraction with the
+// case seed (arrangement "segregated_halves": the first type on the -u half of the cross
+// section, u horizontal across the axis). Throws InputError at the fill target if the drum
+// cannot hold them.
+void place_particles(const DrumSetup& setup, State& state);
+
+// Bulk fill fraction of a settled bed: the area of the drum cross-section below the bed's
+// surface (median height of the top 2% of particles plus their radius), over the whole
+// cross-section.
+double settled_fill_fraction(const DrumSetup& setup, const ParticleStore& p);
+
+}  // namespace grancal::drum

@@ -1,0 +1,423 @@
+// The drum run: phases, outputs, progress, checkpoints. The physics is step(); this file is
+// the experiment around it.
+#include "grancal/drum/run.hpp"
+
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fmt/format.h>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <omp.h>
+#include <sstream>
+#include <unistd.h>
+
+#include "grancal/analysis/flow_analyzer.hpp"
+#include "grancal/analysis/image.hpp"
+#include "grancal/core/atomic_file.hpp"
+#include "grancal/core/binary_io.hpp"
+#include "grancal/core/constants.hpp"
+#include "grancal/core/error.hpp"
+#include "grancal/core/log.hpp"
+#include "grancal/drum/bed.hpp"
+#include "grancal/drum/fill.hpp"
+#include "grancal/drum/outputs.hpp"
+#include "grancal/sim/checkpoint.hpp"
+#include "grancal/sim/step.hpp"
+
+namespace grancal::drum {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+using Clock = std::chrono::steady_clock;
+
+// Shown on a terminal as a one-line bar, otherwise as periodic log lines.
+class ProgressReporter {
+ public:
+  explicit ProgressReporter(bool enabled) : enabled_(enabled), tty_(::isatty(2) != 0) {}
+  void update(const char* phase, double t, double t_end, double particle_steps_per_s, bool force = false) {
+    if (!enabled_) return;
+    const auto now = Clock::now();
+    const double since = std::chrono::duration<double>(now - last_).count();
+    if (!force && since < (tty_ ? 0.5 : 30.0)) return;
+    last_ = now;
+    const double frac = t_end > 0.0 ? std::clamp(t / t_end, 0.0, 1.0) : 0.0;
+    const double elapsed = std::chrono::duration<double>(now - phase_start_).count();
+    const double eta = frac > 1e-6 ? elapsed * (1.0 - frac) / frac : 0.0;
+    const std::string line = fmt::format("[{}] t = {:.4f} / {:.4f} s  {:5.1f}%  ETA {:4.0f} s  {:.3g} particle-steps/s", phase,
+                                         t, t_end, 100.0 * frac, eta, particle_steps_per_s);
+    if (tty_) std::fprintf(stderr, "\r%-100s", line.c_str());
+    else std::fprintf(stderr, "%s\n", line.c_str());
+    std::fflush(stderr);
+    dirty_ = tty_;
+  }
+  void start_phase() { phase_start_ = Clock::now(); }
+  void end_line() {
+    if (dirty_) std::fprintf(stderr, "\n");
+    dirty_ = false;
+  }
+
+ private:
+  bool enabled_, tty_, dirty_ = false;
+  Clock::time_point last_{}, phase_start_ = Clock::now();
+};
+
+enum class Phase : std::int32_t { fill = 0, settle = 1, rotate = 2, done = 3 };
+
+// Everything about the run's progress besides the engine state (saved in checkpoints).
+struct RunCounters {
+  Phase phase = Phase::fill;
+  double settle_time = 0.0;
+  bool settled = false;
+  double fill_fraction = 0.0;
+  std::int64_t lost = 0;
+  double particle_steps = 0.0;
+  double stepping_wall_s = 0.0;   // wall time spent stepping (all sessions)
+  double total_wall_s = 0.0;      // wall time of earlier sessions
+  double next_series = 0.0, next_angle = 0.0, next_vtk = 0.0;
+  std::int32_t vtk_index = 0;
+  bool early_stopped = false;
+  double last_angle = NAN;
+};
+
+constexpr std::uint32_t checkpoint_magic = 0x47434350;  // "GCCP"
+constexpr std::uint32_t checkpoint_version = 1;
+
+io::Snapshot snapshot_of(const State& s) {
+  const ParticleStore& p = s.particles;
+  io::Snapshot snap;
+  snap.time = s.time;
+  snap.id = p.id;
+  snap.type = p.type;
+  snap.position = p.x;
+  snap.velocity = p.v;
+  snap.omega = p.w;
+  snap.force = p.f;
+  snap.radius = p.radius;
+  return snap;
+}
+
+analysis::DrumGeometry geometry_of(const DrumSetup& setup) {
+  analysis::DrumGeometry g;
+  g.center = setup.center;
+  g.axis = setup.axis;
+  g.radius = setup.drum_radius;
+  g.depth = setup.drum_depth;
+  g.gravity_direction = normalized(setup.gravity);
+  return g;
+}
+
+analysis::FlowSettings flow_settings(const DrumSetup& setup, double stderr_target) {
+  analysis::FlowSettings f;
+  f.rpm = setup.spec.rotation.speed_rpm;
+  f.gravity = norm(setup.gravity);
+  f.monitor.target_stderr_deg = stderr_target;
+  return f;
+}
+
+// Removes particles that have left the drum; returns how many.
+int remove_escaped(const Model& model, const DrumSetup& setup, State& s) {
+  ParticleStore& p = s.particles;
+  std::vector<std::uint8_t> out(static_cast<std::size_t>(p.size()), 0);
+  int count = 0;
+  for (int i = 0; i < p.size(); ++i) {
+    const Vec3 rel = p.x[i] - setup.center;
+    const double axial = dot(rel, setup.axis);
+    const double radial = norm(rel - setup.axis * axial);
+    if (radial > setup.drum_radius + 2.0 * p.radius[i] || std::abs(axial) > 0.5 * setup.drum_depth + 2.0 * p.radius[i] ||
+        !isfinite(p.x[i])) {
+      out[i] = 1;
+      ++count;
+    }
+  }
+  if (count > 0) remove_particles(model, s, out);
+  return count;
+}
+
+double kinetic_energy_per_particle(const State& s) {
+  const int n = s.particles.size();
+  return n > 0 ? (translational_energy(s.particles) + rotational_energy(s.particles)) / n : 0.0;
+}
+
+std::uint64_t case_hash(const DrumSetup& setup) {
+  return std::hash<std::string>{}(spec::to_toml(setup.spec));
+}
+
+class DrumRun {
+ public:
+  DrumRun(const DrumSetup& setup, const RunOptions& opt)
+      : setup_(setup), opt_(opt), outputs_(opt.out_dir, setup), progress_(opt.progress),
+        stderr_target_(opt.early_stop_stderr_deg > 0.0 ? opt.early_stop_stderr_deg
+                                                       : (setup.spec.early_stop.enabled ? setup.spec.early_stop.standard_error_deg : 0.0)),
+        flow_(geometry_of(setup), flow_settings(setup, stderr_target_)) {}
+
+  RunResult run() {
+    const auto session_start = Clock::now();
+    if (opt_.threads > 0) omp_set_num_threads(opt_.threads);
+    log::info("{}", setup_.timestep.describe());
+    log::info("drum: D = {:.4g} m, L = {:.4g} m, {} rpm (Froude {:.3g}, critical {:.1f} rpm), {} particles",
+              2.0 * setup_.drum_radius, setup_.drum_depth, setup_.spec.rotation.speed_rpm, setup_.froude,
+              setup_.critical_rpm, setup_.particle_count);
+    if (opt_.resume) load_checkpoint();
+    RunResult result;
+    try {
+      if (c_.phase == Phase::fill) fill();
+      if (c_.phase == Phase::settle) settle();
+      if (c_.phase == Phase::settle && opt_.settle_only && c_.settled) return finish_settle_only(session_start);
+      if (c_.phase == Phase::rotate) rotate();
+    } catch (const Interrupted&) {
+      c_.total_wall_s += seconds_since(session_start);
+      progress_.end_line();
+      write_checkpoint();
+      log::warn("interrupted: checkpoint written to {}; continue with --resume {}", (opt_.out_dir / "checkpoint.bin").string(),
+                opt_.out_dir.string());
+      result.interrupted = true;
+      return result;
+    }
+    progress_.end_line();
+    c_.total_wall_s += seconds_since(session_start);
+    result.summary = outputs_.write_summary(summary_json());
+    outputs_.write_final_snapshot(snapshot_of(state_), flow_);
+    std::filesystem::remove(opt_.out_dir / "checkpoint.bin");
+    return result;
+  }
+
+ private:
+  struct Interrupted {};
+
+  static double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+  void fill() {
+    if (opt_.from_bed) {
+      read_bed(*opt_.from_bed, setup_, state_);
+      log::info("fill: {} particles from the settled bed {}", state_.particles.size(), opt_.from_bed->string());
+      c_.settled = true;
+      c_.fill_fraction = settled_fill_fraction(setup_, state_.particles);
+      c_.phase = Phase::rotate;
+      start_rotation();
+      return;
+    }
+    place_particles(setup_, state_);
+    log::info("fill: placed {} particles", state_.particles.size());
+    c_.phase = Phase::settle;
+  }
+
+  // Runs steps of `model` until done(), checking for interrupts, losses and checkpoints.
+  template <typename Done, typename Observe>
+  void advance(const Model& model, const char* phase, double t_end, Done done, Observe observe) {
+    progress_.start_phase();
+    auto last_checkpoint = Clock::now();
+    while (!done()) {
+      const auto t0 = Clock::now();
+      const int n = state_.particles.size();
+      for (int k = 0; k < 100 && !done(); ++k) {
+        step(model, state_);
+        c_.particle_steps += n;
+        observe();
+      }
+      c_.stepping_wall_s += seconds_since(t0);
+      const int lost = remove_escaped(model, setup_, state_);
+      if (lost > 0) {
+        c_.lost += lost;
+        progress_.end_line();
+        log::warn("LOST {} particle(s) that left the drum at t = {:.6g} s ({} lost in total)", lost, state_.time, c_.lost);
+      }
+      progress_.update(phase, state_.time, t_end, c_.particle_steps / std::max(c_.stepping_wall_s, 1e-9));
+      if (g_stop.load()) throw Interrupted{};
+      if (opt_.checkpoint_every_s > 0.0 && seconds_since(last_checkpoint) > opt_.checkpoint_every_s) {
+        write_checkpoint();
+        last_checkpoint = Clock::now();
+      }
+    }
+    progress_.update(phase, state_.time, t_end, c_.particle_steps / std::max(c_.stepping_wall_s, 1e-9), true);
+    progress_.end_line();
+  }
+
+  void settle() {
+    const Model model = resting_model(setup_);
+    const double threshold = setup_.spec.settling.ke_per_particle_j;
+    const double max_time = setup_.spec.settling.max_time_s;
+    const double min_time = std::min(0.02, max_time);
+    double next_check = state_.time + 1e-3;
+    advance(model, "settle", max_time, [&] { return c_.settled || state_.time >= max_time; },
+            [&] {
+              if (state_.time < next_check) return;
+              next_check = state_.time + 1e-3;
+              if (state_.time >= min_time && kinetic_energy_per_particle(state_) < threshold) c_.settled = true;
+            });
+    c_.settle_time = state_.time;
+    if (!c_.settled)
+      log::warn("settling: kinetic energy per particle {:.3g} J still above {:.3g} J after {:.3g} s; going on",
+                kinetic_energy_per_particle(state_), threshold, max_time);
+    c_.settled = true;
+    c_.fill_fraction = settled_fill_fraction(setup_, state_.particles);
+    log::info("settle: {:.4g} s simulated, fill fraction of the settled bed {:.3f}", c_.settle_time, c_.fill_fraction);
+    if (opt_.settle_only) return;
+    c_.phase = Phase::rotate;
+    start_rotation();
+  }
+
+  void start_rotation() {
+    state_.time = 0.0;  // the rotation clock: the drum's motion starts at t = 0
+    state_.forces_valid = false;
+    c_.next_series = c_.next_angle = c_.next_vtk = 0.0;
+    outputs_.write_walls(setup_);
+  }
+
+  RunResult finish_settle_only(Clock::time_point session_start) {
+    const auto bed = opt_.out_dir / "settled_bed.bin";
+    write_bed(bed, setup_, state_);
+    c_.total_wall_s += seconds_since(session_start);
+    nlohmann::json j = base_summary();
+    j["settled_bed"] = bed.string();
+    RunResult r;
+    r.summary = outputs_.write_summary(j);
+    log::info("settled bed written to {}", bed.string());
+    return r;
+  }
+
+  void rotate() {
+    const Model model = rotating_model(setup_);
+    const double t_end = setup_.rotation_time;
+    const double min_rotation = std::max(setup_.spec.early_stop.min_rotation_s, setup_.ramp_time);
+    const OutputSpec& o = setup_.spec.output;
+    advance(model, "rotate", t_end,
+            [&] { return state_.time >= t_end - 0.5 * model.dt || c_.early_stopped; },
+            [&] { observe_rotation(o, min_rotation, model.dt); });
+    c_.phase = Phase::done;
+  }
+
+  using OutputSpec = spec::OutputSpec;
+
+  void observe_rotation(const OutputSpec& o, double min_rotation, double dt) {
+    const double t = state_.time + 0.5 * dt;  // sample when the clock has reached the mark
+    if (o.angle_interval_s > 0.0 && t >= c_.next_angle) {
+      c_.next_angle += o.angle_interval_s;
+      try {
+        const analysis::FlowSample& sample = flow_.add(snapshot_of(state_));
+        c_.last_angle = sample.angle.angle_deg;
+      } catch (const Error& e) {
+        log::debug("angle not measured at t = {:.4g} s: {}", state_.time, e.what());
+      }
+      if (stderr_target_ > 0.0 && state_.time >= min_rotation && flow_.should_stop()) {
+        c_.early_stopped = true;
+        log::info("early stop at t = {:.4g} s: standard error of the angle below {:.3g} deg", state_.time, stderr_target_);
+      }
+    }
+    if (o.series_interval_s > 0.0 && t >= c_.next_series) {
+      c_.next_series += o.series_interval_s;
+      outputs_.add_series_row(state_.time, translational_energy(state_.particles), rotational_energy(state_.particles),
+                              state_.contact_count(), drive_torque(setup_, state_.wall_loads), c_.last_angle);
+    }
+    if (o.vtk_interval_s > 0.0 && t >= c_.next_vtk) {
+      c_.next_vtk += o.vtk_interval_s;
+      outputs_.write_vtk_frame(c_.vtk_index++, snapshot_of(state_));
+      if (o.images) outputs_.write_frame_image(c_.vtk_index - 1, snapshot_of(state_), flow_);
+    }
+  }
+
+  nlohmann::json base_summary() const {
+    const TimestepReport& ts = setup_.timestep;
+    nlohmann::json j;
+    j["case"] = setup_.spec.info.name;
+    j["grancal_version"] = GRANCAL_VERSION;
+    j["particles"] = state_.particles.size();
+    j["lost_particles"] = c_.lost;
+    j["fill_fraction"] = c_.fill_fraction;
+    j["settle_s"] = c_.settle_time;
+    j["dt_s"] = ts.dt;
+    j["rayleigh_time_s"] = ts.rayleigh_time;
+    j["contact_time_s"] = ts.contact_time;
+    j["dt_over_rayleigh"] = ts.dt_over_rayleigh();
+    j["steps_per_contact"] = ts.steps_per_contact();
+    j["simulated_s"] = c_.phase == Phase::done || c_.phase == Phase::rotate ? state_.time : 0.0;
+    j["wall_s"] = c_.total_wall_s;
+    j["particle_steps_per_s"] = c_.stepping_wall_s > 0.0 ? c_.particle_steps / c_.stepping_wall_s : 0.0;
+    j["threads"] = omp_get_max_threads();
+    j["rpm"] = setup_.spec.rotation.speed_rpm;
+    j["froude"] = setup_.froude;
+    j["critical_rpm"] = setup_.critical_rpm;
+    j["drum_radius_m"] = setup_.drum_radius;
+    return j;
+  }
+
+  nlohmann::json summary_json() const {
+    nlohmann::json j = base_summary();
+    j["early_stopped"] = c_.early_stopped;
+    j["mean_drive_torque_nm"] = outputs_.mean_torque(flow_.steady() ? flow_.summary().status.steady_from_time : 0.0);
+    if (flow_.samples().empty()) {
+      j["angle_deg"] = nullptr;
+      j["regime"] = nullptr;
+      return j;
+    }
+    const analysis::FlowSummary f = flow_.summary();
+    j["angle_deg"] = {{"mean", f.status.stats.mean}, {"std", f.status.stats.std}, {"stderr", f.status.stats.stderr_mean},
+                      {"upper", f.upper_deg}, {"lower", f.lower_deg}, {"dynamic", f.dynamic_deg},
+                      {"samples", f.summarised}, {"all_samples", f.samples}};
+    j["steady"] = f.status.steady;
+    j["steady_from_s"] = f.status.steady ? nlohmann::json(f.status.steady_from_time) : nlohmann::json(nullptr);
+    j["regime"] = std::string(analysis::to_string(f.regime));
+    const analysis::RegimeFeatures& r = f.features;
+    j["regime_features"] = {{"froude", r.froude}, {"wall_slip", r.snapshot.wall_slip}, {"airborne_share", r.snapshot.airborne_share},
+                            {"carried_over_top_share", r.snapshot.carried_over_top_share},
+                            {"flowing_share", r.snapshot.flowing_share}, {"avalanches", r.series.avalanches},
+                            {"avalanche_period_s", r.series.avalanche_period_s}, {"angle_range_deg", r.series.angle_range_deg},
+                            {"curvature_normalized", r.curvature_normalized}, {"s_shape_deg", r.s_shape_deg}};
+    return j;
+  }
+
+  void write_checkpoint() {
+    const auto path = opt_.out_dir / "checkpoint.bin";
+    write_file_atomically(path, [&](std::ostream& out) {
+      BinaryWriter w(out);
+      w.value(checkpoint_magic);
+      w.value(checkpoint_version);
+      w.value(case_hash(setup_));
+      w.value(c_);
+      write_state(w, state_);
+      outputs_.save(w);
+      static_assert(std::is_trivially_copyable_v<analysis::FlowSample>);
+      w.vector(flow_.samples());
+    });
+  }
+
+  void load_checkpoint() {
+    const auto path = opt_.out_dir / "checkpoint.bin";
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("--resume: no checkpoint at " + path.string() + " (the run finished, or never wrote one)");
+    BinaryReader r(in, path.string());
+    if (r.value<std::uint32_t>() != checkpoint_magic) throw Error(path.string() + ": not a grancal checkpoint");
+    if (r.value<std::uint32_t>() != checkpoint_version) throw Error(path.string() + ": checkpoint of another grancal version");
+    if (r.value<std::uint64_t>() != case_hash(setup_))
+      throw Error(path.string() + ": the checkpoint belongs to a different case (or different --set overrides)");
+    c_ = r.value<RunCounters>();
+    read_state(r, state_);
+    outputs_.load(r);
+    flow_.restore(r.vector<analysis::FlowSample>());
+    log::info("resumed from {} at phase {}, t = {:.6g} s", path.string(), static_cast<int>(c_.phase), state_.time);
+  }
+
+  const DrumSetup& setup_;
+  RunOptions opt_;
+  RunOutputs outputs_;
+  ProgressReporter progress_;
+  double stderr_target_;
+  analysis::FlowAnalyzer flow_;
+  State state_;
+  RunCounters c_;
+};
+
+}  // namespace
+
+void request_stop() { g_stop.store(true); }
+
+RunResult run_drum(const DrumSetup& setup, const RunOptions& options) {
+  g_stop.store(false);
+  std::filesystem::create_directories(options.out_dir);
+  DrumRun run(setup, options);
+  return run.run();
+}
+
+}  // namespace grancal::drum

@@ -1,0 +1,248 @@
+#include "grancal/drum/setup.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fmt/format.h>
+#include <map>
+
+#include "grancal/core/constants.hpp"
+#include "grancal/core/error.hpp"
+#include "grancal/core/log.hpp"
+#include "grancal/mesh/drum_mesh.hpp"
+#include "grancal/mesh/mesh_query.hpp"
+#include "grancal/mesh/motion.hpp"
+#include "grancal/mesh/stl.hpp"
+
+namespace grancal::drum {
+namespace {
+
+Vec3 axis_vector(spec::Axis a) {
+  switch (a) {
+    case spec::Axis::x: return {1.0, 0.0, 0.0};
+    case spec::Axis::y: return {0.0, 1.0, 0.0};
+    case spec::Axis::z: return {0.0, 0.0, 1.0};
+  }
+  return {0.0, 1.0, 0.0};
+}
+
+RollingModel rolling(spec::RollingModel m) {
+  switch (m) {
+    case spec::RollingModel::epsd2: return RollingModel::epsd2;
+    case spec::RollingModel::cdt: return RollingModel::cdt;
+    case spec::RollingModel::none: return RollingModel::none;
+  }
+  return RollingModel::epsd2;
+}
+
+int type_index(const DrumSetup& s, const std::string& name, const SourceLocation& where) {
+  for (std::size_t k = 0; k < s.type_names.size(); ++k)
+    if (s.type_names[k] == name) return static_cast<int>(k);
+  throw InputError(where, "unknown material type '" + name + "'");
+}
+
+void add_materials(const spec::CaseSpec& c, DrumSetup& s) {
+  for (const spec::MaterialType& t : c.materials.types) {
+    Material m{t.name, t.density_kg_m3, t.youngs_modulus_pa, t.poisson_ratio, t.kind == spec::MaterialKind::wall};
+    try {
+      validate(m);
+    } catch (const ParameterError& e) {
+      throw InputError(t.where, e.what());
+    }
+    s.type_names.push_back(t.name);
+    s.scene.materials.push_back(m);
+  }
+  for (const spec::PairSpec& p : c.materials.pairs) {
+    const PairCoefficients coeff{p.restitution, p.mu, p.mu_r};
+    try {
+      validate(coeff, p.a + "-" + p.b);
+    } catch (const ParameterError& e) {
+      throw InputError(p.where, e.what());
+    }
+    s.scene.pairs.push_back({type_index(s, p.a, p.where), type_index(s, p.b, p.where), coeff});
+  }
+  s.scene.law.rolling = rolling(c.materials.rolling_model);
+  s.scene.law.limit_force = c.materials.limit_force;
+  s.scene.law.wall_rolling_relative = c.materials.wall_rolling_relative;
+}
+
+void add_classes(const spec::CaseSpec& c, DrumSetup& s) {
+  double sum = 0.0;
+  for (const spec::SizeClass& k : c.particles.classes) {
+    ParticleClass pc;
+    pc.type = type_index(s, k.type, k.where);
+    pc.radius = k.radius_m;
+    pc.density = s.scene.materials[pc.type].density;
+    // by mass: n_i proportional to w_i / m_i
+    pc.number_fraction = c.particles.basis == spec::FractionBasis::mass
+                             ? k.fraction / (pc.density * pc.radius * pc.radius * pc.radius)
+                             : k.fraction;
+    sum += pc.number_fraction;
+    s.classes.push_back(pc);
+  }
+  for (ParticleClass& pc : s.classes) pc.number_fraction /= sum;
+}
+
+// Particle count from the fill target (fill fraction or bulk volume via the solid fraction).
+std::int64_t particle_count(const spec::CaseSpec& c, const DrumSetup& s) {
+  double mean_volume = 0.0, mean_mass = 0.0;
+  for (const ParticleClass& pc : s.classes) {
+    const double v = 4.0 / 3.0 * pi * pc.radius * pc.radius * pc.radius;
+    mean_volume += pc.number_fraction * v;
+    mean_mass += pc.number_fraction * v * pc.density;
+  }
+  double n = 0.0;
+  switch (c.fill.target) {
+    case spec::FillTarget::particle_count: n = static_cast<double>(c.fill.particle_count); break;
+    case spec::FillTarget::mass: n = c.fill.mass_kg / mean_mass; break;
+    case spec::FillTarget::bulk_volume: n = c.fill.bulk_volume_m3 * c.fill.solid_fraction / mean_volume; break;
+    case spec::FillTarget::fill_fraction:
+      n = c.fill.fill_fraction * c.drum.volume_m3() * c.fill.solid_fraction / mean_volume;
+      break;
+  }
+  const auto count = static_cast<std::int64_t>(std::llround(n));
+  if (count < 1) throw InputError(c.fill.where_target, "the fill target gives no particle");
+  return count;
+}
+
+void add_analytic_walls(const spec::CaseSpec& c, DrumSetup& s) {
+  const int wall = type_index(s, c.drum.wall_material, c.drum.where);
+  const Spin turning{s.omega, s.ramp_time};
+  // back (-L/2) and front (+L/2) end walls as planes facing into the drum, then the side
+  PlaneWall back{s.center - s.axis * (0.5 * s.drum_depth), s.axis, wall, c.drum.back_wall_rotates ? turning : Spin{}};
+  PlaneWall front{s.center + s.axis * (0.5 * s.drum_depth), -s.axis, wall, c.drum.front_wall_rotates ? turning : Spin{}};
+  s.scene.planes = {back, front};
+  CylinderWall side;
+  side.center = s.center;
+  side.axis = s.axis;
+  side.radius = s.drum_radius;
+  side.half_length = 0.5 * s.drum_depth;
+  side.caps = false;  // the planes close it
+  side.type = wall;
+  side.spin = turning;
+  s.scene.cylinders = {side};
+  s.wall_names = {"back", "front", "side"};
+  if (c.drum.back_wall_rotates) s.rotating_walls.push_back(0);
+  if (c.drum.front_wall_rotates) s.rotating_walls.push_back(1);
+  s.rotating_walls.push_back(2);
+  mesh::DrumSpec look;
+  look.diameter = 2.0 * s.drum_radius;
+  look.depth = s.drum_depth;
+  look.axis = c.drum.axis == spec::Axis::x ? mesh::Axis::x : (c.drum.axis == spec::Axis::y ? mesh::Axis::y : mesh::Axis::z);
+  mesh::TriangleSoup soup = mesh::make_drum(look, false).shell;
+  for (auto& tri : soup)
+    for (Vec3& v : tri) v += s.center;
+  s.display_meshes.push_back(mesh::TriangleMesh::from_soup(soup));
+}
+
+void add_mesh_walls(const spec::CaseSpec& c, DrumSetup& s) {
+  double r_max = 0.0;
+  for (const ParticleClass& pc : s.classes) r_max = std::max(r_max, pc.radius);
+  for (const spec::MeshSpec& m : c.drum.meshes) {
+    if (!std::filesystem::exists(m.file)) throw InputError(m.where_file, "mesh file not found: " + m.file.string());
+    // case file order: scale, rotate, translate  ==  p' = R (scale p + R^-1 t)
+    mesh::LoadTransform load;
+    load.scale = m.scale;
+    load.rotation_axis = m.rotate_axis;
+    load.rotation_angle = m.rotate_angle_deg * pi / 180.0;
+    const Vec3 k = norm(m.rotate_axis) > 0.0 ? normalized(m.rotate_axis) : Vec3{0.0, 0.0, 1.0};
+    load.translation = rotate(m.translate_m, k, -load.rotation_angle) / 1.0;
+    mesh::TriangleMesh tri;
+    try {
+      tri = mesh::read_stl(m.file, load);
+    } catch (const InputError&) {
+      throw;
+    } catch (const Error& e) {
+      throw InputError(m.where_file, e.what());
+    }
+    if (tri.triangles().empty()) throw InputError(m.where_file, "mesh " + m.file.string() + " has no triangles");
+    s.display_meshes.push_back(tri);
+    MeshWall w;
+    w.name = m.name;
+    w.type = type_index(s, m.material, m.where);
+    w.query = std::make_shared<const mesh::MeshQuery>(tri, 2.0 * r_max);
+    w.motion = std::make_shared<const mesh::MeshMotion>(
+        m.rotates_with_drum ? mesh::rotation_rpm(s.center, s.axis, c.rotation.speed_rpm, s.ramp_time) : mesh::static_motion());
+    if (m.rotates_with_drum) s.rotating_walls.push_back(static_cast<int>(s.scene.meshes.size()));
+    s.wall_names.push_back(m.name);
+    s.scene.meshes.push_back(std::move(w));
+  }
+}
+
+}  // namespace
+
+DrumSetup make_setup(const spec::CaseSpec& c) {
+  DrumSetup s;
+  s.spec = c;
+  s.center = c.drum.center_m;
+  s.axis = axis_vector(c.drum.axis);
+  s.gravity = c.gravity.acceleration_m_s2;
+  s.drum_radius = c.drum.radius_m();
+  s.drum_depth = c.drum.depth_m;
+  s.omega = c.rotation.omega_rad_s();
+  s.ramp_time = c.rotation.ramp_up_s;
+  s.rotation_time = c.rotation.run_time_s();
+  const double g_across = norm(s.gravity - s.axis * dot(s.gravity, s.axis));
+  s.critical_rpm = 60.0 / (2.0 * pi) * std::sqrt(g_across / s.drum_radius);
+  s.froude = s.omega * s.omega * s.drum_radius / g_across;
+  if (c.rotation.speed_rpm > s.critical_rpm && !c.rotation.allow_supercritical)
+    throw InputError(c.rotation.where_speed, fmt::format("{} rpm is above the critical (centrifuging) speed {:.1f} rpm of "
+                                                         "this drum; set rotation.allow_supercritical = true to run it",
+                                                         c.rotation.speed_rpm, s.critical_rpm));
+
+  add_materials(c, s);
+  add_classes(c, s);
+  s.particle_count = particle_count(c, s);
+  s.scene.gravity = s.gravity;
+
+  double r_min = 1e300;
+  std::vector<double> smallest(s.scene.materials.size(), 0.0);
+  for (const ParticleClass& pc : s.classes) {
+    r_min = std::min(r_min, pc.radius);
+    double& sm = smallest[static_cast<std::size_t>(pc.type)];
+    sm = sm == 0.0 ? pc.radius : std::min(sm, pc.radius);
+  }
+  s.scene.neighbor.skin = c.neighbor.skin_m > 0.0 ? c.neighbor.skin_m : 0.2 * r_min;
+  s.scene.neighbor.sort_every = 1;
+
+  if (c.drum.walls == spec::WallModel::analytic) add_analytic_walls(c, s);
+  else add_mesh_walls(c, s);
+
+  // timestep: explicit, or a fraction of the Rayleigh time; then the engine's checks, at the
+  // impact speed of a fall across the drum plus the wall speed
+  Model probe_model = compile_model(s.scene);
+  probe_model.dt = 1.0;
+  const double impact = std::sqrt(2.0 * norm(s.gravity) * 2.0 * s.drum_radius) + s.omega * s.drum_radius;
+  TimestepReport rep = assess_timestep(probe_model, smallest, impact);
+  s.scene.dt = c.timestep.rule == spec::TimestepRule::explicit_dt ? c.timestep.dt_s : c.timestep.rayleigh_fraction * rep.rayleigh_time;
+  rep.dt = s.scene.dt;
+  s.timestep = rep;
+  try {
+    enforce_timestep(rep, c.timestep.force);
+  } catch (const Error& e) {
+    throw InputError(c.timestep.where, e.what());
+  }
+  compile_model(s.scene);  // validates the whole scene now, before any work
+  return s;
+}
+
+Model resting_model(const DrumSetup& s) {
+  SceneSpec scene = s.scene;
+  for (PlaneWall& p : scene.planes) p.spin = {};
+  for (CylinderWall& cyl : scene.cylinders) cyl.spin = {};
+  for (MeshWall& m : scene.meshes) m.motion = std::make_shared<const mesh::MeshMotion>(mesh::static_motion());
+  return compile_model(scene);
+}
+
+Model rotating_model(const DrumSetup& s) { return compile_model(s.scene); }
+
+double drive_torque(const DrumSetup& s, const std::vector<WallLoad>& loads) {
+  double t = 0.0;
+  const int first_mesh = static_cast<int>(s.scene.planes.size() + s.scene.cylinders.size());
+  for (int w : s.rotating_walls) {
+    const int index = s.scene.meshes.empty() ? w : first_mesh + w;
+    if (index < static_cast<int>(loads.size())) t -= loads[static_cast<std::size_t>(index)].axial_torque;
+  }
+  return t;
+}
+
+}  // namespace grancal::drum

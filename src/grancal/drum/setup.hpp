@@ -1,0 +1,54 @@
+#pragma once
+// Builds the engine model of a rotating-drum experiment from its case file records
+// (spec::CaseSpec): materials and pairs, the drum's walls (analytic cylinder and end walls,
+// or STL meshes), the particle size classes, the particle count from the fill target, the
+// timestep, and the checks that refuse a bad case before any simulation work.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "grancal/mesh/triangle_mesh.hpp"
+#include "grancal/model/model.hpp"
+#include "grancal/model/timestep.hpp"
+#include "grancal/sim/state.hpp"
+#include "grancal/spec/case.hpp"
+
+namespace grancal::drum {
+
+struct ParticleClass {
+  int type = 0;
+  double radius = 0.0;
+  double density = 0.0;
+  double number_fraction = 0.0;
+};
+
+struct DrumSetup {
+  spec::CaseSpec spec;
+  SceneSpec scene;                 // walls at rest; rotating_model() sets them turning
+  std::vector<std::string> type_names;
+  std::vector<ParticleClass> classes;
+  std::int64_t particle_count = 0;
+  Vec3 center, axis, gravity;
+  double drum_radius = 0.0, drum_depth = 0.0;
+  double omega = 0.0;              // [rad/s]
+  double ramp_time = 0.0;
+  double rotation_time = 0.0;      // rotating phase length [s]
+  double critical_rpm = 0.0;       // 60/(2 pi) sqrt(g / R), thesis eq. 31
+  double froude = 0.0;             // w^2 R / g
+  TimestepReport timestep;
+  std::vector<int> rotating_walls; // wall-load indices of the walls that turn with the drum
+  std::vector<std::string> wall_names;  // per wall-load index
+  std::vector<mesh::TriangleMesh> display_meshes;  // the walls at t = 0, for VTK output
+};
+
+// Throws grancal::InputError (file:line of the offending key) or ParameterError.
+DrumSetup make_setup(const spec::CaseSpec& spec);
+// The model with the drum at rest (filling, settling) and turning (time 0 = rotation start).
+Model resting_model(const DrumSetup& setup);
+Model rotating_model(const DrumSetup& setup);
+
+// Drum torque about its axis from the wall loads of the turning walls: the torque the drive
+// must supply to keep the speed (minus the bed's torque on the walls).
+double drive_torque(const DrumSetup& setup, const std::vector<WallLoad>& loads);
+
+}  // namespace grancal::drum

@@ -1,0 +1,152 @@
+#include "grancal/campaign/driver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "grancal/campaign/executor.hpp"
+#include "test_util.hpp"
+
+namespace grancal::campaign {
+namespace {
+
+using test::ScratchDir;
+using test::synthetic_campaign;
+
+// The outcome a drum run would report: the synthetic formula 20 + 15 static + 5 rolling + 0.1 rpm.
+JobOutcome fake_outcome(const Job& job) {
+  JobOutcome o;
+  o.ok = true;
+  o.wall_s = 0.01;
+  if (job.kind == JobKind::settle) return o;
+  const double angle = 20 + 15 * job.params[1] + 5 * job.params[0] + 0.1 * job.rpm;
+  o.summary = {{"angle_deg", {{"mean", angle}, {"std", 0.1}, {"stderr", 0.02}, {"upper", angle}, {"lower", angle}, {"samples", 25}}},
+               {"regime", "rolling"}, {"particles", 100}, {"lost_particles", 0}};
+  return o;
+}
+
+struct DriveLog {
+  std::vector<Job> started;
+  int settles = 0;
+};
+
+// Executes every job in process, `parallel` at a time, finishing them oldest first; stops
+// after max_runs finished runs (a "kill") when max_runs >= 0.
+DriveLog drive(CampaignDriver& d, std::size_t parallel, int max_runs = -1) {
+  DriveLog log;
+  std::vector<Job> running;
+  int runs = 0;
+  while (!d.complete()) {
+    while (running.size() < parallel) {
+      std::optional<Job> j = d.next_job();
+      if (!j) break;
+      log.started.push_back(*j);
+      running.push_back(*j);
+    }
+    if (running.empty()) ADD_FAILURE() << "stalled";
+    if (running.empty()) break;
+    const Job j = running.front();
+    running.erase(running.begin());
+    if (j.kind == JobKind::settle) ++log.settles;
+    d.finish(j, fake_outcome(j));
+    if (j.kind == JobKind::run && ++runs == max_runs) break;
+  }
+  return log;
+}
+
+TEST(CampaignDriver, FillsEachSetOnceAndStartsItsSpeedsFromTheBed) {
+  ScratchDir dir("driver-beds");
+  const CampaignSpec spec = load_campaign(dir.write("c.toml", synthetic_campaign()));
+  Store store = Store::create(dir.path() / "c.sqlite", spec.name, definition_hash(spec), spec.parameter_names());
+  CampaignDriver d(spec, store, dir.path(), false);
+  const DriveLog log = drive(d, 4);
+  EXPECT_TRUE(d.complete());
+  EXPECT_EQ(log.settles, 25);  // one fill per parameter set ...
+  std::set<int> filled, runs;
+  for (const Job& j : log.started) {
+    if (j.kind == JobKind::settle) {
+      filled.insert(j.point);
+      continue;
+    }
+    EXPECT_TRUE(filled.count(j.point)) << "run " << j.run << " started before its set's fill";
+    EXPECT_TRUE(j.from_bed);
+    EXPECT_EQ(j.run, (j.point - 1) * 2 + (j.rpm == 10 ? 1 : 2));  // run = (set - 1) * speeds + speed index
+    EXPECT_TRUE(runs.insert(j.run).second) << "run " << j.run << " started twice";
+  }
+  EXPECT_EQ(runs.size(), 50u);  // ... shared by its 2 speeds
+  EXPECT_EQ(store.runs().size(), 50u);
+  EXPECT_EQ(d.progress().done, 50);
+  EXPECT_EQ(d.progress().failed, 0);
+}
+
+TEST(CampaignDriver, ResumeRunsOnlyWhatIsMissing) {
+  ScratchDir dir("driver-resume");
+  const CampaignSpec spec = load_campaign(dir.write("c.toml", synthetic_campaign()));
+  std::set<int> first;
+  {
+    Store store = Store::create(dir.path() / "c.sqlite", spec.name, definition_hash(spec), spec.parameter_names());
+    CampaignDriver d(spec, store, dir.path(), false);
+    drive(d, 3, 17);  // "killed" after 17 finished runs, others in flight are lost
+    for (const RunRecord& r : store.runs()) first.insert(r.run);
+  }
+  ASSERT_EQ(first.size(), 17u);
+  Store store = Store::open_for_resume(dir.path() / "c.sqlite", definition_hash(spec));
+  CampaignDriver d(spec, store, dir.path(), false);
+  EXPECT_EQ(d.progress().skipped, 17);
+  const DriveLog log = drive(d, 3);
+  for (const Job& j : log.started) {
+    if (j.kind == JobKind::run) {
+      EXPECT_FALSE(first.count(j.run)) << "run " << j.run << " finished before and was run again";
+    }
+  }
+  const std::vector<RunRecord> all = store.runs();
+  ASSERT_EQ(all.size(), 50u);
+  for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i].run, static_cast<int>(i) + 1);  // no loss, no duplicate
+}
+
+TEST(CampaignDriver, FailedFillMarksItsRunsFailed) {
+  ScratchDir dir("driver-failfill");
+  const CampaignSpec spec = load_campaign(dir.write("c.toml", synthetic_campaign()));
+  Store store = Store::create(dir.path() / "c.sqlite", spec.name, definition_hash(spec), spec.parameter_names());
+  CampaignDriver d(spec, store, dir.path(), false);
+  const std::optional<Job> fill = d.next_job();
+  ASSERT_TRUE(fill && fill->kind == JobKind::settle);
+  JobOutcome bad;
+  bad.message = "exit status 2";
+  d.finish(*fill, bad);
+  EXPECT_EQ(d.progress().failed, 2);
+  ASSERT_EQ(store.runs().size(), 2u);
+  EXPECT_EQ(store.runs()[0].status, "failed");
+  EXPECT_NE(store.runs()[0].message.find("fill failed"), std::string::npos);
+}
+
+TEST(CampaignDriver, SurrogateSearchStopsWithinItsBudget) {
+  ScratchDir dir("driver-surrogate");
+  const std::string text = synthetic_campaign(
+      "\n[design]\nkind = \"surrogate\"\ninitial_points = 4\nbudget = 7\nseed = 2\n");
+  std::string t = text;
+  for (const char* lv : {"levels = [0, 0.25, 0.5, 0.75, 1.0]\n"}) {
+    std::size_t pos;
+    while ((pos = t.find(lv)) != std::string::npos) t.replace(pos, std::string(lv).size(), "bounds = [0, 1]\n");
+  }
+  const CampaignSpec spec = load_campaign(dir.write("c.toml", t));
+  Store store = Store::create(dir.path() / "c.sqlite", spec.name, definition_hash(spec), spec.parameter_names());
+  CampaignDriver d(spec, store, dir.path(), false);
+  const DriveLog log = drive(d, 3);
+  EXPECT_TRUE(d.complete());
+  EXPECT_GE(log.settles, 4);
+  EXPECT_LE(log.settles, 7);
+  EXPECT_EQ(store.runs().size(), static_cast<std::size_t>(log.settles) * 2);
+}
+
+TEST(PlanSlots, FillsTheCores) {
+  EXPECT_EQ(plan_slots(16, 0, 0, 125).runs_at_once, 16);  // more jobs than cores: one thread each
+  EXPECT_EQ(plan_slots(16, 0, 0, 125).threads_per_run, 1);
+  EXPECT_EQ(plan_slots(16, 0, 0, 4).threads_per_run, 4);  // few jobs: share the cores
+  EXPECT_EQ(plan_slots(16, 0, 4, 125).runs_at_once, 4);   // threads given: cores / threads runs
+  EXPECT_EQ(plan_slots(16, 2, 0, 125).threads_per_run, 8);
+  EXPECT_EQ(plan_slots(2, 0, 8, 125).runs_at_once, 1);
+}
+
+}  // namespace
+}  // namespace grancal::campaign

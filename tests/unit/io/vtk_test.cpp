@@ -1,0 +1,126 @@
+#include "grancal/io/vtk.hpp"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+
+#include "grancal/core/error.hpp"
+#include "test_dir.hpp"
+
+namespace grancal::io {
+namespace {
+
+Snapshot sample(bool with_extras) {
+  Snapshot s;
+  s.time = 1.25;
+  for (int i = 0; i < 5; ++i) {
+    const double d = i;
+    s.id.push_back(100 + i);
+    s.type.push_back(1 + i % 2);
+    s.position.push_back({0.1 * d, -0.2 * d, 1e-3 / 3.0 * d});
+    s.velocity.push_back({d, 2 * d, -d});
+    s.radius.push_back(0.00053 * (1 + 0.1 * d));
+    if (with_extras) {
+      s.omega.push_back({-d, 0.5, 3});
+      s.force.push_back({1e-6 * d, 0, -9.81e-6});
+    }
+  }
+  return s;
+}
+
+std::string read_all(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Vtk, SnapshotRoundTripsExactly) {
+  testing::TempDir dir("vtk_rt");
+  const Snapshot s = sample(true);
+  const auto path = dir.path() / "p.vtp";
+  write_snapshot_vtp(path, s);
+  const Snapshot r = read_snapshot_vtp(path);
+  // %.17g printing round-trips IEEE doubles exactly.
+  EXPECT_EQ(r.time, s.time);
+  EXPECT_EQ(r.id, s.id);
+  EXPECT_EQ(r.type, s.type);
+  EXPECT_EQ(r.radius, s.radius);
+  ASSERT_EQ(r.size(), s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_EQ(r.position[i], s.position[i]);
+    EXPECT_EQ(r.velocity[i], s.velocity[i]);
+    EXPECT_EQ(r.omega[i], s.omega[i]);
+    EXPECT_EQ(r.force[i], s.force[i]);
+  }
+  const std::string text = read_all(path);
+  EXPECT_NE(text.find("Name=\"angular_velocity\""), std::string::npos);
+  EXPECT_NE(text.find("<Verts>"), std::string::npos);
+}
+
+TEST(Vtk, OptionalArraysStayAbsent) {
+  testing::TempDir dir("vtk_opt");
+  const auto path = dir.path() / "p.vtp";
+  write_snapshot_vtp(path, sample(false));
+  const Snapshot r = read_snapshot_vtp(path);
+  EXPECT_FALSE(r.has_omega());
+  EXPECT_FALSE(r.has_force());
+  EXPECT_EQ(r.size(), 5u);
+}
+
+TEST(Vtk, CountMismatchIsReportedWithLine) {
+  testing::TempDir dir("vtk_bad");
+  const auto good = dir.path() / "p.vtp";
+  write_snapshot_vtp(good, sample(false));
+  std::string text = read_all(good);
+  const auto at = text.find("NumberOfPoints=\"5\"");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 18, "NumberOfPoints=\"6\"");
+  const auto bad = dir.write("bad.vtp", text);
+  try {
+    read_snapshot_vtp(bad);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, bad.string());
+    EXPECT_GT(e.where().line, 1);
+    EXPECT_NE(std::string(e.what()).find("expected"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Vtk, MissingRadiusAndBrokenXmlAreErrors) {
+  testing::TempDir dir("vtk_bad2");
+  const auto no_radius = dir.write("a.vtp",
+                                   "<VTKFile type=\"PolyData\"><PolyData><Piece NumberOfPoints=\"1\">\n"
+                                   "<Points><DataArray NumberOfComponents=\"3\" format=\"ascii\">0 0 0</DataArray></Points>\n"
+                                   "</Piece></PolyData></VTKFile>\n");
+  EXPECT_THROW(read_snapshot_vtp(no_radius), InputError);
+  const auto broken = dir.write("b.vtp", "<VTKFile type=\"PolyData\">\n<PolyData>\n</VTKFile>\n");
+  try {
+    read_snapshot_vtp(broken);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 3);  // the mismatched closing tag
+  }
+}
+
+TEST(Vtk, MeshAndCollection) {
+  testing::TempDir dir("vtk_pvd");
+  const std::vector<Vec3> v = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  const std::vector<std::array<int, 3>> t = {{0, 1, 2}};
+  write_mesh_vtp(dir.path() / "m.vtp", {v, t});
+  const std::string mesh = read_all(dir.path() / "m.vtp");
+  EXPECT_NE(mesh.find("NumberOfPolys=\"1\""), std::string::npos);
+  const std::vector<std::array<int, 3>> bad = {{0, 1, 3}};
+  EXPECT_THROW(write_mesh_vtp(dir.path() / "x.vtp", {v, bad}), Error);
+
+  write_pvd(dir.path() / "run.pvd", {{0.5, "p_1.vtp", "particles", 0}, {0.5, "m_1.vtp", "mesh", 1}, {1.0, "p_2.vtp", "particles", 0}});
+  const auto entries = read_pvd(dir.path() / "run.pvd");
+  ASSERT_EQ(entries.size(), 3u);
+  EXPECT_DOUBLE_EQ(entries[2].time, 1.0);
+  EXPECT_EQ(entries[1].group, "mesh");
+  EXPECT_EQ(entries[1].part, 1);
+  EXPECT_EQ(entries[0].file, (dir.path() / "p_1.vtp").string());
+}
+
+}  // namespace
+}  // namespace grancal::io
