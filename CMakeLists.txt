@@ -30,6 +30,8 @@ find_package(Threads REQUIRED)
 add_library(grancal_options INTERFACE)
 target_compile_options(grancal_options INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
   -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
+# sqrt and friends without errno: the contact loop inlines them (no library call, no branch)
+target_compile_options(grancal_options INTERFACE -fno-math-errno)
 if(GRANCAL_WERROR)
   target_compile_options(grancal_options INTERFACE -Werror)
 endif()
