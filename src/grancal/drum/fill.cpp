@@ -18,16 +18,16 @@ void cross_section_frame(const DrumSetup& s, Vec3& up, Vec3& u) {
   u = cross(up, s.axis);
 }
 
-}  // namespace
+struct Site { double height, across; Vec3 p; };
 
-void place_particles(const DrumSetup& s, State& state) {
+// The sites of the loose placement lattice inside the drum (spacing 2.1 r_max).
+std::vector<Site> lattice_sites(const DrumSetup& s) {
   double r_max = 0.0;
   for (const ParticleClass& pc : s.classes) r_max = std::max(r_max, pc.radius);
   Vec3 up, u;
   cross_section_frame(s, up, u);
   const double a = 2.1 * r_max;  // lattice spacing; jitter below keeps gaps >= 0.027 r_max
   const double reach_r = s.drum_radius - 1.05 * r_max, reach_l = 0.5 * s.drum_depth - 1.05 * r_max;
-  struct Site { double height, across; Vec3 p; };
   std::vector<Site> sites;
   const int nr = static_cast<int>(s.drum_radius / a) + 1, nl = static_cast<int>(0.5 * s.drum_depth / a) + 1;
   for (int iv = -nr; iv <= nr; ++iv)
@@ -37,11 +37,28 @@ void place_particles(const DrumSetup& s, State& state) {
         if (std::hypot(hu, hv) > reach_r || std::abs(hl) > reach_l) continue;
         sites.push_back({hv, hu, s.center + up * hv + u * hu + s.axis * hl});
       }
+  return sites;
+}
+
+void require_fit(const DrumSetup& s, std::size_t capacity) {
   const auto n = static_cast<std::size_t>(s.particle_count);
-  if (sites.size() < n)
+  if (capacity < n)
     throw InputError(s.spec.fill.where_target,
                      fmt::format("the fill of {} particles does not fit the drum: it holds {} in a loose lattice "
-                                 "(reduce the fill or enlarge the drum)", n, sites.size()));
+                                 "(reduce the fill or enlarge the drum)", n, capacity));
+}
+
+}  // namespace
+
+void check_fill_fits(const DrumSetup& s) { require_fit(s, lattice_sites(s).size()); }
+
+void place_particles(const DrumSetup& s, State& state) {
+  double r_max = 0.0;
+  for (const ParticleClass& pc : s.classes) r_max = std::max(r_max, pc.radius);
+  const double a = 2.1 * r_max;
+  std::vector<Site> sites = lattice_sites(s);
+  require_fit(s, sites.size());
+  const auto n = static_cast<std::size_t>(s.particle_count);
   std::stable_sort(sites.begin(), sites.end(), [](const Site& x, const Site& y) { return x.height < y.height; });
   sites.resize(n);
 
@@ -84,7 +101,7 @@ double settled_fill_fraction(const DrumSetup& s, const ParticleStore& p) {
   const double R = s.drum_radius;
   const double z = std::clamp(upper[upper.size() / 2], -R, R);
   // area below the chord at height z: R^2 acos(-z/R) + z sqrt(R^2 - z^2)
-  const double area = R * R * std::acos(-z / R) + z * std::sqrt(R * R - z * z);
+  const double area = R * R * std::acos(-z / R) + z * std::sqrt(std::max(0.0, (R - z) * (R + z)));
   return area / (pi * R * R);
 }
 

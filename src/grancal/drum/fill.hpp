@@ -13,6 +13,8 @@ namespace grancal::drum {
 // section, u horizontal across the axis). Throws InputError at the fill target if the drum
 // cannot hold them.
 void place_particles(const DrumSetup& setup, State& state);
+// The same fit check alone (make_setup calls it, so a bad fill is refused before any work).
+void check_fill_fits(const DrumSetup& setup);
 
 // Bulk fill fraction of a settled bed: the area of the drum cross-section below the bed's
 // surface (median height of the top 2% of particles plus their radius), over the whole

@@ -8,6 +8,7 @@
 #include "grancal/core/constants.hpp"
 #include "grancal/core/error.hpp"
 #include "grancal/core/log.hpp"
+#include "grancal/drum/fill.hpp"
 #include "grancal/mesh/drum_mesh.hpp"
 #include "grancal/mesh/mesh_query.hpp"
 #include "grancal/mesh/motion.hpp"
@@ -222,6 +223,7 @@ DrumSetup make_setup(const spec::CaseSpec& c) {
     throw InputError(c.timestep.where, e.what());
   }
   compile_model(s.scene);  // validates the whole scene now, before any work
+  check_fill_fits(s);
   return s;
 }
 

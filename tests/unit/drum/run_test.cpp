@@ -1,0 +1,200 @@
+// The drum run: a tiny case end to end (summary, outputs, no losses), Ctrl-C + resume equal
+// to an uninterrupted run, settle-only then from-bed, and zero lost particles over three
+// revolutions at 50 rpm in the analytic and the mesh drum.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include "drum_test_util.hpp"
+#include "grancal/drum/run.hpp"
+#include "grancal/mesh/drum_mesh.hpp"
+#include "grancal/mesh/stl.hpp"
+
+namespace grancal::drum {
+namespace {
+
+using testing::read_json;
+using testing::small_setup;
+using testing::TempDir;
+
+RunOptions quiet_options(const std::filesystem::path& dir) {
+  RunOptions o;
+  o.out_dir = dir;
+  o.threads = 1;  // deterministic
+  o.progress = false;
+  o.checkpoint_every_s = 0.0;
+  return o;
+}
+
+std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(DrumRun, TinyCaseEndToEnd) {
+  const DrumSetup s = small_setup({"output.vtk_interval_s=0.1"});
+  TempDir dir("e2e");
+  const RunResult r = run_drum(s, quiet_options(dir.path()));
+  EXPECT_FALSE(r.interrupted);
+  ASSERT_EQ(r.summary, dir.path() / "summary.json");
+  const auto j = read_json(r.summary);
+  EXPECT_EQ(j.at("particles").get<std::int64_t>(), s.particle_count);
+  EXPECT_EQ(j.at("lost_particles").get<int>(), 0);
+  EXPECT_NEAR(j.at("simulated_s").get<double>(), 0.3, s.timestep.dt);
+  EXPECT_DOUBLE_EQ(j.at("dt_s").get<double>(), s.timestep.dt);
+  EXPECT_NEAR(j.at("dt_over_rayleigh").get<double>(), 0.2, 1e-12);
+  EXPECT_DOUBLE_EQ(j.at("rpm").get<double>(), 50.0);
+  EXPECT_NEAR(j.at("froude").get<double>(), s.froude, 1e-12);
+  ASSERT_TRUE(j.at("angle_deg").is_object());
+  // one angle sample per 0.01 s of the 0.3 s rotation: 30 (+- 1 at the ends)
+  EXPECT_NEAR(j["angle_deg"].at("all_samples").get<double>(), 30.0, 1.0);
+  const double angle = j["angle_deg"].at("mean").get<double>();
+  EXPECT_GT(angle, 5.0);  // a rolling bed at mu = 0.5: a clearly inclined surface
+  EXPECT_LT(angle, 70.0);
+  for (const char* f : {"series.csv", "case.toml", "snapshot.png", "run.pvd", "vtk/walls_0.vtp", "vtk/particles_00000.vtp"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "checkpoint.bin"));  // removed when the run completes
+  // series: a header and one row per 0.01 s
+  const std::string series = file_text(dir.path() / "series.csv");
+  EXPECT_NEAR(static_cast<double>(std::count(series.begin(), series.end(), '\n')), 31.0, 1.0);
+}
+
+// Calls request_stop() once `trigger` exists (a file written mid-rotation).
+class StopWhenFileAppears {
+ public:
+  explicit StopWhenFileAppears(std::filesystem::path trigger)
+      : worker_([this, trigger] {
+          while (!done_.load()) {
+            if (std::filesystem::exists(trigger)) {
+              request_stop();
+              return;
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          }
+        }) {}
+  ~StopWhenFileAppears() {
+    done_.store(true);
+    worker_.join();
+  }
+
+ private:
+  std::atomic<bool> done_{false};
+  std::thread worker_;
+};
+
+TEST(DrumRun, ResumeEqualsUninterrupted) {
+  const DrumSetup s = small_setup({"output.vtk_interval_s=0.05"});
+  TempDir whole("whole"), parts("parts");
+  run_drum(s, quiet_options(whole.path()));
+
+  RunResult first;
+  {
+    StopWhenFileAppears stopper(parts.path() / "vtk" / "particles_00002.vtp");  // t = 0.1 s of 0.3 s
+    first = run_drum(s, quiet_options(parts.path()));
+  }
+  ASSERT_TRUE(first.interrupted) << "the run finished before the stop request: nothing tested";
+  ASSERT_TRUE(std::filesystem::exists(parts.path() / "checkpoint.bin"));
+  EXPECT_FALSE(std::filesystem::exists(parts.path() / "summary.json"));
+  RunOptions again = quiet_options(parts.path());
+  again.resume = true;
+  const RunResult second = run_drum(s, again);
+  ASSERT_FALSE(second.interrupted);
+
+  const auto a = read_json(whole.path() / "summary.json"), b = read_json(second.summary);
+  for (const char* key : {"particles", "lost_particles", "fill_fraction", "simulated_s", "settle_s", "mean_drive_torque_nm"})
+    EXPECT_EQ(a.at(key), b.at(key)) << key;
+  EXPECT_EQ(a.at("angle_deg"), b.at("angle_deg"));  // mean, std, stderr, upper, lower, samples: bit for bit
+  EXPECT_EQ(file_text(whole.path() / "series.csv"), file_text(parts.path() / "series.csv"));
+  EXPECT_EQ(file_text(whole.path() / "run.pvd"), file_text(parts.path() / "run.pvd"));
+  EXPECT_EQ(file_text(whole.path() / "vtk/particles_00005.vtp"), file_text(parts.path() / "vtk/particles_00005.vtp"));
+}
+
+TEST(DrumRun, ResumeRefusesAnotherCase) {
+  const DrumSetup s = small_setup();
+  TempDir dir("other");
+  {
+    StopWhenFileAppears stopper(dir.path() / "vtk" / "walls_0.vtp");  // written when rotation starts
+    ASSERT_TRUE(run_drum(s, quiet_options(dir.path())).interrupted);
+  }
+  RunOptions again = quiet_options(dir.path());
+  again.resume = true;
+  EXPECT_THROW(run_drum(small_setup({"materials.pair.particle.particle.mu=0.6"}), again), Error);
+}
+
+TEST(DrumRun, SettleOnlyThenFromBed) {
+  const DrumSetup s = small_setup();
+  TempDir bed_dir("bed"), run_dir("frombed");
+  RunOptions settle = quiet_options(bed_dir.path());
+  settle.settle_only = true;
+  run_drum(s, settle);
+  const auto bed_summary = read_json(bed_dir.path() / "summary.json");
+  const auto bed = bed_dir.path() / "settled_bed.bin";
+  ASSERT_TRUE(std::filesystem::exists(bed));
+  EXPECT_EQ(bed_summary.at("simulated_s").get<double>(), 0.0);  // no rotation
+  EXPECT_GT(bed_summary.at("settle_s").get<double>(), 0.0);
+
+  // another friction, same bed: no fill, no settling
+  RunOptions from = quiet_options(run_dir.path());
+  from.from_bed = bed;
+  const DrumSetup other = small_setup({"materials.pair.particle.particle.mu=0.3", "rotation.duration_s=0.05"});
+  run_drum(other, from);
+  const auto j = read_json(run_dir.path() / "summary.json");
+  EXPECT_EQ(j.at("particles"), bed_summary.at("particles"));
+  EXPECT_DOUBLE_EQ(j.at("fill_fraction").get<double>(), bed_summary.at("fill_fraction").get<double>());
+  EXPECT_EQ(j.at("settle_s").get<double>(), 0.0);
+  EXPECT_NEAR(j.at("simulated_s").get<double>(), 0.05, other.timestep.dt);
+
+  // a bed of another drum is refused
+  RunOptions wrong = quiet_options(run_dir.path());
+  wrong.from_bed = bed;
+  EXPECT_THROW(run_drum(small_setup({"drum.depth_m=0.014"}), wrong), Error);
+}
+
+// Three revolutions at 50 rpm (3.6 s): every particle stays in the drum.
+void expect_no_loss_over_three_revolutions(const DrumSetup& s, const std::string& tag) {
+  TempDir dir(tag);
+  RunOptions o = quiet_options(dir.path());
+  o.threads = 2;
+  run_drum(s, o);
+  const auto j = read_json(dir.path() / "summary.json");
+  EXPECT_EQ(j.at("lost_particles").get<int>(), 0);
+  EXPECT_EQ(j.at("particles").get<std::int64_t>(), s.particle_count);
+  EXPECT_NEAR(j.at("simulated_s").get<double>(), 3.0 * 60.0 / 50.0, s.timestep.dt);
+}
+
+std::string three_revolutions(std::string text) {
+  const std::string duration = "duration_s = 0.3";
+  text.replace(text.find(duration), duration.size(), "revolutions = 3");
+  return text;
+}
+
+TEST(DrumRun, NoLostParticlesAnalyticDrum) {
+  const DrumSetup s = small_setup({"output.series_interval_s=0.05", "output.angle_interval_s=0.05"},
+                                  three_revolutions(testing::small_case));
+  expect_no_loss_over_three_revolutions(s, "lost-analytic");
+}
+
+TEST(DrumRun, NoLostParticlesMeshDrum) {
+  TempDir dir("mesh-drum");
+  mesh::DrumSpec d;
+  d.diameter = 0.024;
+  d.depth = 0.012;
+  mesh::write_stl(dir.path() / "drum.stl", mesh::make_drum(d, false).shell, mesh::StlFormat::binary);
+  std::string text = three_revolutions(testing::small_case);
+  text.replace(text.find("depth_m = 0.012"), std::string("depth_m = 0.012").size(),
+               "depth_m = 0.012\nwalls = \"mesh\"\n[[drum.mesh]]\nfile = \"drum.stl\"\nrotates_with_drum = true");
+  const DrumSetup s = small_setup({"output.series_interval_s=0.05", "output.angle_interval_s=0.05"}, text,
+                                  (dir.path() / "mesh.toml").string());
+  ASSERT_EQ(s.scene.meshes.size(), 1u);
+  expect_no_loss_over_three_revolutions(s, "lost-mesh");
+}
+
+}  // namespace
+}  // namespace grancal::drum

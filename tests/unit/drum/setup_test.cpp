@@ -1,0 +1,151 @@
+// Case -> engine set-up: the particle count from the fill target, the drum quantities, the
+// --set overrides, and the bad inputs refused (with file:line) before any simulation work.
+#include <cmath>
+#include <gtest/gtest.h>
+#include <string>
+
+#include "drum_test_util.hpp"
+#include "grancal/core/constants.hpp"
+#include "grancal/core/error.hpp"
+#include "grancal/drum/setup.hpp"
+#include "grancal/mesh/drum_mesh.hpp"
+#include "grancal/mesh/stl.hpp"
+#include "grancal/spec/case.hpp"
+
+namespace grancal::drum {
+namespace {
+
+using testing::small_case;
+using testing::small_setup;
+
+// small_case with line `line` (1-based) replaced by `text`.
+std::string replace_line(int line, const std::string& text, const std::string& base = small_case) {
+  std::string out;
+  int n = 0;
+  std::size_t start = 0;
+  while (start < base.size()) {
+    const std::size_t end = base.find('\n', start);
+    ++n;
+    out += (n == line ? text : base.substr(start, end - start)) + "\n";
+    start = end + 1;
+  }
+  return out;
+}
+
+// Runs f, expects an InputError at `file:line`, and a message holding `fragment`.
+template <typename F>
+void expect_input_error(F f, const std::string& file, int line, const std::string& fragment) {
+  try {
+    f();
+    ADD_FAILURE() << "expected an InputError at " << file << ":" << line;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().file, file) << e.what();
+    EXPECT_EQ(e.where().line, line) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(file + ":" + std::to_string(line)), std::string::npos) << e.what();
+  }
+}
+
+TEST(DrumSetup, ParticleCountFromFillFraction) {
+  // n = f pi R^2 L phi_s / (4/3 pi r^3), rounded (setup.cpp; solid fraction default 0.6)
+  const DrumSetup s = small_setup();
+  const double n = 0.3 * pi * 0.012 * 0.012 * 0.012 * 0.6 / (4.0 / 3.0 * pi * 1e-9);
+  EXPECT_EQ(s.particle_count, std::llround(n));
+  EXPECT_GT(s.particle_count, 200);  // the tests rely on "a few hundred"
+  EXPECT_LT(s.particle_count, 400);
+  const DrumSetup dense = small_setup({"fill.solid_fraction=0.5"});
+  EXPECT_EQ(dense.particle_count, std::llround(0.3 * pi * 0.012 * 0.012 * 0.012 * 0.5 / (4.0 / 3.0 * pi * 1e-9)));
+}
+
+TEST(DrumSetup, DrumQuantities) {
+  const DrumSetup s = small_setup();
+  EXPECT_DOUBLE_EQ(s.drum_radius, 0.012);
+  EXPECT_DOUBLE_EQ(s.drum_depth, 0.012);
+  // w = 2 pi n / 60; critical speed n_c = 60/(2 pi) sqrt(g/R) (thesis eq. 31); Fr = w^2 R / g
+  const double omega = 2.0 * pi * 50.0 / 60.0;
+  EXPECT_NEAR(s.omega, omega, 1e-12);
+  EXPECT_NEAR(s.critical_rpm, 60.0 / (2.0 * pi) * std::sqrt(9.81 / 0.012), 1e-9);
+  EXPECT_NEAR(s.froude, omega * omega * 0.012 / 9.81, 1e-12);
+  // dt = 0.2 t_R with t_R = pi r sqrt(rho/G) / (0.1631 nu + 0.8766), G = Y / (2 (1 + nu)) (thesis eqs. 21-22)
+  const double G = 1e6 / (2.0 * 1.25);
+  const double t_r = pi * 0.001 * std::sqrt(1570.0 / G) / (0.1631 * 0.25 + 0.8766);
+  EXPECT_NEAR(s.timestep.rayleigh_time, t_r, 1e-9 * t_r);
+  EXPECT_NEAR(s.timestep.dt, 0.2 * t_r, 1e-9 * t_r);
+  EXPECT_NEAR(s.rotation_time, 0.3, 1e-12);
+  // analytic walls: back and front planes and the side, all turning
+  EXPECT_EQ(s.scene.planes.size(), 2u);
+  EXPECT_EQ(s.scene.cylinders.size(), 1u);
+  EXPECT_EQ(s.rotating_walls.size(), 3u);
+}
+
+TEST(DrumSetup, SetOverridesReachTheEngineModel) {
+  const DrumSetup s = small_setup({"rotation.speed_rpm=20", "materials.pair.particle.particle.mu=0.7",
+                                   "materials.pair.wall.particle.restitution=0.6"});
+  EXPECT_NEAR(s.omega, 2.0 * pi * 20.0 / 60.0, 1e-12);
+  bool pp = false, pw = false;
+  for (const SceneSpec::Pair& p : s.scene.pairs) {
+    const bool both_particle = s.type_names[p.a] == "particle" && s.type_names[p.b] == "particle";
+    if (both_particle) {
+      pp = true;
+      EXPECT_DOUBLE_EQ(p.coefficients.mu, 0.7);
+      EXPECT_DOUBLE_EQ(p.coefficients.restitution, 0.3);
+    } else {
+      pw = true;
+      EXPECT_DOUBLE_EQ(p.coefficients.mu, 0.5);
+      EXPECT_DOUBLE_EQ(p.coefficients.restitution, 0.6);
+    }
+  }
+  EXPECT_TRUE(pp && pw);
+}
+
+TEST(DrumSetup, ParseErrorNamesFileAndLine) {
+  expect_input_error([] { small_setup({}, replace_line(18, "mu = \"high\"")); }, "tiny.toml", 18, "mu");
+  expect_input_error([] { small_setup({}, replace_line(30, "duration_ss = 0.3")); }, "tiny.toml", 30, "did you mean");
+  expect_input_error([] { small_setup({}, replace_line(17, "restitution = 1.5")); }, "tiny.toml", 17, "restitution");
+}
+
+TEST(DrumSetup, BadOverrideIsAnError) {
+  EXPECT_THROW(small_setup({"rotation.speed_rpmm=20"}), InputError);
+  EXPECT_THROW(small_setup({"fill.particle_count=100"}), InputError);  // fill_fraction is already set
+}
+
+TEST(DrumSetup, SupercriticalSpeedRefusedWithoutTheFlag) {
+  // n_c = 60/(2 pi) sqrt(9.81/0.012) = 273.0 rpm
+  expect_input_error([] { small_setup({}, replace_line(29, "speed_rpm = 300")); }, "tiny.toml", 29, "critical");
+  const DrumSetup s = small_setup({"rotation.allow_supercritical=true", "timestep.rayleigh_fraction=0.15"},
+                                  replace_line(29, "speed_rpm = 300"));  // faster wall: shorter impacts, smaller dt
+  EXPECT_GT(s.froude, 1.0);
+}
+
+TEST(DrumSetup, TimestepRefusedByTheEngineChecks) {
+  // dt = 5e-4 s is 2.3 times the Rayleigh time (~2.1e-4 s)
+  expect_input_error([] { small_setup({}, replace_line(32, "dt_s = 5e-4")); }, "tiny.toml", 32, "Rayleigh");
+  const DrumSetup forced = small_setup({"timestep.force=true"}, replace_line(32, "dt_s = 5e-4"));
+  EXPECT_DOUBLE_EQ(forced.timestep.dt, 5e-4);
+}
+
+TEST(DrumSetup, MissingMeshFileRefused) {
+  const std::string mesh_case = replace_line(6, "depth_m = 0.012\nwalls = \"mesh\"\n[[drum.mesh]]\nfile = \"no-such-drum.stl\"\n"
+                                                "rotates_with_drum = true");
+  testing::TempDir dir("missing-mesh");
+  const std::string name = (dir.path() / "m.toml").string();
+  expect_input_error([&] { small_setup({}, mesh_case, name); }, name, 9, "mesh file not found");
+}
+
+TEST(DrumSetup, MeshDrumBuildsMeshWalls) {
+  testing::TempDir dir("mesh");
+  mesh::DrumSpec d;
+  d.diameter = 0.024;
+  d.depth = 0.012;
+  mesh::write_stl(dir.path() / "drum.stl", mesh::make_drum(d, false).shell, mesh::StlFormat::binary);
+  const std::string mesh_case =
+      replace_line(6, "depth_m = 0.012\nwalls = \"mesh\"\n[[drum.mesh]]\nfile = \"drum.stl\"\nrotates_with_drum = true");
+  const DrumSetup s = small_setup({}, mesh_case, (dir.path() / "m.toml").string());
+  EXPECT_TRUE(s.scene.planes.empty());
+  EXPECT_TRUE(s.scene.cylinders.empty());
+  ASSERT_EQ(s.scene.meshes.size(), 1u);
+  EXPECT_EQ(s.rotating_walls, std::vector<int>{0});
+}
+
+}  // namespace
+}  // namespace grancal::drum
