@@ -105,4 +105,23 @@ double settled_fill_fraction(const DrumSetup& s, const ParticleStore& p) {
   return area / (pi * R * R);
 }
 
+double level_for_fill(double drum_radius, double f) {
+  const double R = drum_radius;
+  auto area = [&](double z) { return R * R * std::acos(-z / R) + z * std::sqrt(std::max(0.0, (R - z) * (R + z))); };
+  double lo = -R, hi = R;
+  for (int k = 0; k < 100; ++k) {  // area(z) increases with z: bisection
+    const double mid = 0.5 * (lo + hi);
+    (area(mid) < f * pi * R * R ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+std::vector<std::uint8_t> particles_above(const DrumSetup& s, const ParticleStore& p, double level) {
+  Vec3 up, u;
+  cross_section_frame(s, up, u);
+  std::vector<std::uint8_t> flag(static_cast<std::size_t>(p.size()), 0);
+  for (int i = 0; i < p.size(); ++i) flag[i] = dot(p.x[i] - s.center, up) + p.radius[i] > level ? 1 : 0;
+  return flag;
+}
+
 }  // namespace grancal::drum

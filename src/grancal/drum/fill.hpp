@@ -21,4 +21,10 @@ void check_fill_fits(const DrumSetup& setup);
 // cross-section.
 double settled_fill_fraction(const DrumSetup& setup, const ParticleStore& p);
 
+// Height (along "up", from the drum centre) of the chord below which the drum cross-section
+// holds the fraction f of its area: solves R^2 acos(-z/R) + z sqrt(R^2 - z^2) = f pi R^2.
+double level_for_fill(double drum_radius, double f);
+// Flags the particles whose top lies above `level` (same measure as settled_fill_fraction).
+std::vector<std::uint8_t> particles_above(const DrumSetup& setup, const ParticleStore& p, double level);
+
 }  // namespace grancal::drum

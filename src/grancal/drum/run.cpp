@@ -71,6 +71,8 @@ struct RunCounters {
   Phase phase = Phase::fill;
   double settle_time = 0.0;
   bool settled = false;
+  bool levelled = false;
+  std::int64_t levelled_away = 0;  // removed from the top of the overfilled bed
   double fill_fraction = 0.0;
   std::int64_t lost = 0;
   double particle_steps = 0.0;
@@ -247,6 +249,7 @@ class DrumRun {
               next_check = state_.time + 1e-3;
               if (state_.time >= min_time && kinetic_energy_per_particle(state_) < threshold) c_.settled = true;
             });
+    if (setup_.level_to_target && !c_.levelled) level_bed(model);
     c_.settle_time = state_.time;
     if (!c_.settled)
       log::warn("settling: kinetic energy per particle {:.3g} J still above {:.3g} J after {:.3g} s; going on",
@@ -257,6 +260,22 @@ class DrumRun {
     if (opt_.settle_only) return;
     c_.phase = Phase::rotate;
     start_rotation();
+  }
+
+  // Removes the particles above the level that holds the target fill fraction, then lets the
+  // surface relax for a short time.
+  void level_bed(const Model& model) {
+    const double level = level_for_fill(setup_.drum_radius, setup_.target_fill_fraction);
+    const std::vector<std::uint8_t> above = particles_above(setup_, state_.particles, level);
+    int removed = 0;
+    for (std::uint8_t a : above) removed += a;
+    remove_particles(model, state_, above);
+    c_.levelled = true;
+    c_.levelled_away = removed;
+    log::info("fill: levelled the bed to fill fraction {:.3f}: removed {} of {} particles", setup_.target_fill_fraction, removed,
+              state_.particles.size() + removed);
+    const double t_relax = state_.time + 0.02;
+    advance(model, "settle", t_relax, [&] { return state_.time >= t_relax; }, [] {});
   }
 
   void start_rotation() {
@@ -325,6 +344,7 @@ class DrumRun {
     j["grancal_version"] = GRANCAL_VERSION;
     j["particles"] = state_.particles.size();
     j["lost_particles"] = c_.lost;
+    j["levelled_particles"] = c_.levelled_away;  // removed on purpose to meet the fill target
     j["fill_fraction"] = c_.fill_fraction;
     j["settle_s"] = c_.settle_time;
     j["dt_s"] = ts.dt;

@@ -193,6 +193,12 @@ DrumSetup make_setup(const spec::CaseSpec& c) {
   add_materials(c, s);
   add_classes(c, s);
   s.particle_count = particle_count(c, s);
+  if (c.fill.target == spec::FillTarget::fill_fraction || c.fill.target == spec::FillTarget::bulk_volume) {
+    s.level_to_target = true;
+    s.target_fill_fraction =
+        c.fill.target == spec::FillTarget::fill_fraction ? c.fill.fill_fraction : c.fill.bulk_volume_m3 / c.drum.volume_m3();
+    s.particle_count = static_cast<std::int64_t>(std::ceil(DrumSetup::overfill_factor * static_cast<double>(s.particle_count)));
+  }
   s.scene.gravity = s.gravity;
 
   double r_min = 1e300;

@@ -27,7 +27,12 @@ struct DrumSetup {
   SceneSpec scene;                 // walls at rest; rotating_model() sets them turning
   std::vector<std::string> type_names;
   std::vector<ParticleClass> classes;
-  std::int64_t particle_count = 0;
+  std::int64_t particle_count = 0;  // placed; for a fill fraction or bulk volume target, overfilled
+  // Fill fraction and bulk volume targets are met by levelling: the drum is overfilled by
+  // overfill_factor, settled, and the particles above the target level are removed.
+  bool level_to_target = false;
+  double target_fill_fraction = 0.0;
+  static constexpr double overfill_factor = 1.3;
   Vec3 center, axis, gravity;
   double drum_radius = 0.0, drum_depth = 0.0;
   double omega = 0.0;              // [rad/s]

@@ -67,7 +67,8 @@ TEST(DrumFill, ClassCountsFollowTheNumberFractions) {
   const std::string two_classes = with_line(25,
                                             "fractions_by = \"number\"\n[[particles.class]]\nradius_m = 0.001\nfraction = 0.25\n"
                                             "[[particles.class]]\nradius_m = 0.0008\nfraction = 0.75");
-  const DrumSetup s = small_setup({}, two_classes);
+  // 0.2: the lattice is spaced for the largest radius, so a bidisperse overfill needs room
+  const DrumSetup s = small_setup({"fill.fill_fraction=0.2"}, two_classes);
   State state;
   place_particles(s, state);
   std::map<double, int> count;
@@ -117,11 +118,10 @@ TEST(DrumFill, SettledFillFractionIsTheChordArea) {
   EXPECT_DOUBLE_EQ(settled_fill_fraction(s, ParticleStore{}), 0.0);
 }
 
-// DISABLED: fails, measured 0.432 against the 0.3 target (864 particles, settling not quiet after
-// 0.25 s); see the drumtests report. Enable once the estimator / solid fraction question is settled.
-TEST(DrumFill, DISABLED_SettledBedMatchesTheFillTarget) {
-  // A realistic (not thin) drum: 40 mm across, 8 particle diameters deep, ~860 particles.
-  // The count assumes solid fraction 0.6; the settled bed's bulk fill must then be the target.
+// A fill-fraction target is met by levelling: the drum is overfilled, settled, and the
+// particles above the target level are removed (DrumSetup::level_to_target).
+TEST(DrumFill, SettledBedMatchesTheFillTarget) {
+  // A realistic (not thin) drum: 40 mm across, 8 particle diameters deep.
   const DrumSetup s = small_setup({"drum.inner_diameter_m=0.04", "drum.depth_m=0.016"});
   testing::TempDir dir("fill");
   RunOptions o;

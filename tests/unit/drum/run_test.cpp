@@ -45,7 +45,8 @@ TEST(DrumRun, TinyCaseEndToEnd) {
   EXPECT_FALSE(r.interrupted);
   ASSERT_EQ(r.summary, dir.path() / "summary.json");
   const auto j = read_json(r.summary);
-  EXPECT_EQ(j.at("particles").get<std::int64_t>(), s.particle_count);
+  // placed = kept + removed by levelling to the fill target + lost
+  EXPECT_EQ(j.at("particles").get<std::int64_t>() + j.at("levelled_particles").get<std::int64_t>(), s.particle_count);
   EXPECT_EQ(j.at("lost_particles").get<int>(), 0);
   EXPECT_NEAR(j.at("simulated_s").get<double>(), 0.3, s.timestep.dt);
   EXPECT_DOUBLE_EQ(j.at("dt_s").get<double>(), s.timestep.dt);
@@ -165,7 +166,8 @@ void expect_no_loss_over_three_revolutions(const DrumSetup& s, const std::string
   run_drum(s, o);
   const auto j = read_json(dir.path() / "summary.json");
   EXPECT_EQ(j.at("lost_particles").get<int>(), 0);
-  EXPECT_EQ(j.at("particles").get<std::int64_t>(), s.particle_count);
+  // placed = kept + removed by levelling to the fill target + lost
+  EXPECT_EQ(j.at("particles").get<std::int64_t>() + j.at("levelled_particles").get<std::int64_t>(), s.particle_count);
   EXPECT_NEAR(j.at("simulated_s").get<double>(), 3.0 * 60.0 / 50.0, s.timestep.dt);
 }
 

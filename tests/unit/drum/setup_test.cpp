@@ -47,14 +47,18 @@ void expect_input_error(F f, const std::string& file, int line, const std::strin
 }
 
 TEST(DrumSetup, ParticleCountFromFillFraction) {
-  // n = f pi R^2 L phi_s / (4/3 pi r^3), rounded (setup.cpp; solid fraction default 0.6)
+  // n = f pi R^2 L phi_s / (4/3 pi r^3), rounded (setup.cpp; solid fraction default 0.6), then
+  // overfilled by DrumSetup::overfill_factor: the bed is levelled to the target after settling
   const DrumSetup s = small_setup();
+  auto placed = [](double n) { return static_cast<std::int64_t>(std::ceil(DrumSetup::overfill_factor * static_cast<double>(std::llround(n)))); };
   const double n = 0.3 * pi * 0.012 * 0.012 * 0.012 * 0.6 / (4.0 / 3.0 * pi * 1e-9);
-  EXPECT_EQ(s.particle_count, std::llround(n));
+  EXPECT_TRUE(s.level_to_target);
+  EXPECT_DOUBLE_EQ(s.target_fill_fraction, 0.3);
+  EXPECT_EQ(s.particle_count, placed(n));
   EXPECT_GT(s.particle_count, 200);  // the tests rely on "a few hundred"
-  EXPECT_LT(s.particle_count, 400);
+  EXPECT_LT(s.particle_count, 450);
   const DrumSetup dense = small_setup({"fill.solid_fraction=0.5"});
-  EXPECT_EQ(dense.particle_count, std::llround(0.3 * pi * 0.012 * 0.012 * 0.012 * 0.5 / (4.0 / 3.0 * pi * 1e-9)));
+  EXPECT_EQ(dense.particle_count, placed(0.3 * pi * 0.012 * 0.012 * 0.012 * 0.5 / (4.0 / 3.0 * pi * 1e-9)));
 }
 
 TEST(DrumSetup, DrumQuantities) {
