@@ -1,8 +1,7 @@
 // `grancal analyze PATH...`: measures the rotating drum's flow (angle, regime, features)
 // from a grancal run folder, a .pvd or .vtp, or LIGGGHTS `dump custom` files.
-// NOTE: `--case CASE.toml` (drum geometry from a case file) is not offered yet: the case
-// format belongs to the spec module; until it lands, give the drum with --center, --axis,
-// --radius and --depth.
+// The drum comes from --case CASE.toml, from the case.toml of a run folder, or from
+// --center, --axis, --radius and --depth.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cmath>
@@ -10,6 +9,8 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include "grancal/spec/case.hpp"
 #include <string>
 #include <vector>
 
@@ -29,7 +30,7 @@ namespace fs = std::filesystem;
 
 struct AnalyzeOptions {
   std::vector<std::string> paths;
-  std::string center = "0,0,0", axis = "y", png, colour_by = "speed";
+  std::string center = "0,0,0", axis = "y", png, colour_by = "speed", case_file;
   double radius = 0, depth = 0, rpm = 0, dt = 0, exclude_wall_fraction = 0.15;
   bool json = false;
 };
@@ -115,8 +116,26 @@ std::vector<fs::path> particle_files(const fs::path& pvd) {
   return files;
 }
 
+// The case file that describes the drum: --case, or the case.toml of a single run folder.
+std::string case_file_of(const AnalyzeOptions& o) {
+  if (!o.case_file.empty()) return o.case_file;
+  if (o.radius > 0 || o.paths.size() != 1) return {};
+  const fs::path folder_case = fs::path(o.paths.front()) / "case.toml";
+  return fs::is_directory(o.paths.front()) && fs::exists(folder_case) ? folder_case.string() : std::string();
+}
+
 analysis::DrumGeometry geometry_from(const AnalyzeOptions& o) {
-  if (!(o.radius > 0)) throw ParameterError("--radius", "the drum radius (m, > 0) is required (--case is not supported yet)");
+  if (const std::string file = case_file_of(o); !file.empty()) {
+    const spec::CaseSpec c = spec::load_case(file);
+    analysis::DrumGeometry g;
+    g.center = c.drum.center_m;
+    g.axis = parse_axis(std::string(spec::to_string(c.drum.axis)));
+    g.radius = c.drum.radius_m();
+    g.depth = c.drum.depth_m;
+    g.gravity_direction = normalized(c.gravity.acceleration_m_s2);
+    return g;
+  }
+  if (!(o.radius > 0)) throw ParameterError("--radius", "the drum radius (m, > 0) is required without --case");
   analysis::DrumGeometry g;
   g.center = parse_center(o.center);
   g.axis = parse_axis(o.axis);
@@ -219,6 +238,7 @@ void print_text(const analysis::FlowSummary& s, const std::string& high_side) {
 void run_analyze(const AnalyzeOptions& o) {
   analysis::FlowSettings cfg;
   cfg.rpm = o.rpm;
+  if (const std::string file = case_file_of(o); !file.empty() && !(o.rpm > 0)) cfg.rpm = spec::load_case(file).rotation.speed_rpm;
   cfg.angle.exclude_wall_fraction = o.exclude_wall_fraction;
   analysis::FlowAnalyzer analyzer(geometry_from(o), cfg);
   const io::Snapshot last = feed(o, analyzer);
@@ -244,7 +264,8 @@ void add_analyze_command(CLI::App& app) {
       ->required();
   cmd->add_option("--center", opts->center, "drum centre X,Y,Z in m")->default_str("0,0,0");
   cmd->add_option("--axis", opts->axis, "drum axis: x, y or z")->check(CLI::IsMember({"x", "y", "z"}))->default_str("y");
-  cmd->add_option("--radius", opts->radius, "drum radius in m (required)")->required();
+  cmd->add_option("--case", opts->case_file, "take the drum (and speed) from this case file (a run folder's case.toml is used by default)");
+  cmd->add_option("--radius", opts->radius, "drum radius in m (required without --case)");
   cmd->add_option("--depth", opts->depth, "drum length along the axis in m (default: from the particles)");
   cmd->add_option("--rpm", opts->rpm, "drum speed in rev/min (Froude number, wall slip, regime)");
   cmd->add_option("--dt", opts->dt, "LIGGGHTS timestep in s (dump time = step * dt)");

@@ -3,14 +3,36 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <omp.h>
+#include <utility>
 
 #include "grancal/core/constants.hpp"
 #include "grancal/core/error.hpp"
 #include "grancal/core/random.hpp"
+#include "grancal/mesh/drum_mesh.hpp"
+#include "grancal/mesh/mesh_query.hpp"
+#include "grancal/mesh/motion.hpp"
+#include "grancal/mesh/triangle_mesh.hpp"
 #include "grancal/sim/step.hpp"
 
 namespace grancal {
+
+namespace {
+
+// The drum (axis y through the origin, depth centred on 0) as a closed triangulated shell,
+// binned at the particle diameter.
+MeshWall drum_mesh_wall(double drum_r, double depth, double particle_r, const mesh::MeshMotion& motion) {
+  mesh::DrumSpec ds;
+  ds.diameter = 2.0 * drum_r;
+  ds.depth = depth;
+  ds.axis = mesh::Axis::y;
+  const mesh::DrumMeshes meshes = mesh::make_drum(ds, false);
+  auto query = std::make_shared<const mesh::MeshQuery>(mesh::TriangleMesh::from_soup(meshes.shell), 2.0 * particle_r);
+  return MeshWall{"drum", std::move(query), std::make_shared<const mesh::MeshMotion>(motion), 1};
+}
+
+}  // namespace
 
 DrumBed make_drum_bed(const DrumBedOptions& opt) {
   if (opt.particles < 1) throw ParameterError("particles", opt.particles, "at least 1");
@@ -36,7 +58,8 @@ DrumBed make_drum_bed(const DrumBedOptions& opt) {
   drum.half_length = 0.5 * bed.drum_depth;
   drum.type = 1;
   drum.spin.omega = 0.0;
-  spec.cylinders.push_back(drum);
+  if (opt.mesh_walls) spec.meshes.push_back(drum_mesh_wall(drum_r, bed.drum_depth, r, mesh::static_motion()));
+  else spec.cylinders.push_back(drum);
   bed.model = compile_model(spec);
 
   // Lattice sites inside the drum (clear of the walls), lowest first.
@@ -44,11 +67,12 @@ DrumBed make_drum_bed(const DrumBedOptions& opt) {
   std::vector<Site> sites;
   const double a = 2.1 * r;
   const int nr = static_cast<int>(drum_r / a) + 1, ny = static_cast<int>(bed.drum_depth / a) + 1;
+  const double side = opt.mesh_walls ? drum_r * std::cos(pi / mesh::default_drum_segments()) : drum_r;
   for (int iz = -nr; iz <= nr; ++iz)
     for (int ix = -nr; ix <= nr; ++ix)
       for (int iy = -ny; iy <= ny; ++iy) {
         const Vec3 p{ix * a, iy * a, iz * a};
-        if (std::hypot(p.x, p.z) > drum_r - 1.01 * r || std::abs(p.y) > drum.half_length - 1.01 * r) continue;
+        if (std::hypot(p.x, p.z) > side - 1.01 * r || std::abs(p.y) > drum.half_length - 1.01 * r) continue;
         sites.push_back({p.z, p});
       }
   if (static_cast<int>(sites.size()) < opt.particles) throw Error("drum bed: the lattice does not hold the particles");
@@ -76,7 +100,12 @@ DrumBed make_drum_bed(const DrumBedOptions& opt) {
   bed.state.neighbor.dirty = true;  // the real skin
   run_steps(bed.model, bed.state, opt.settle_steps);
   // start turning: the model is immutable, so make the spinning one
-  spec.cylinders[0].spin.omega = 2.0 * pi * opt.rpm / 60.0;
+  if (opt.mesh_walls) {
+    bed.state.time = 0.0;  // the mesh turns by omega t from its settled pose
+    spec.meshes[0].motion = std::make_shared<const mesh::MeshMotion>(mesh::rotation_rpm({}, drum.axis, opt.rpm));
+  } else {
+    spec.cylinders[0].spin.omega = 2.0 * pi * opt.rpm / 60.0;
+  }
   bed.model = compile_model(spec);
   return bed;
 }

@@ -2,6 +2,8 @@
 // The engine benchmark's workload: a bed of the thesis's sugar spheres (radius 0.53 mm,
 // Hertz + history + EPSD2, mu 0.5, mu_r 1.0, e 0.16, Y 4.5e8 Pa, nu 0.252, 1570 kg/m3)
 // at 30% fill in a closed cylinder (depth = radius) rotating at 30 rpm about a horizontal axis.
+// The drum is either the analytic cylinder (CylinderWall) or the same drum triangulated
+// (mesh::make_drum, 72 segments, closed ends) as a rotating mesh wall.
 #include <cstdint>
 #include <string>
 
@@ -21,6 +23,7 @@ struct DrumBedOptions {
                                   // that at each 2x stiffening stage)
   int settle_steps = 3000;        // then steps with the real stiffness before the drum starts turning
   std::uint64_t seed = 1;
+  bool mesh_walls = false;        // the drum as a triangle mesh instead of the analytic cylinder
 };
 
 struct DrumBed {
@@ -33,7 +36,9 @@ struct DrumBed {
 // Particles on a jittered simple-cubic lattice (spacing 2.1 R) in the lowest part of the drum,
 // settled with the drum at rest: first with 100x softer spheres at a 10x timestep (the bed
 // collapses into a random dense packing in few steps), stiffened 2x per stage, then with the
-// real stiffness; the drum then spins at rpm.
+// real stiffness; the drum then spins at rpm. With mesh_walls the lattice keeps clear of the
+// polygon's flat sides (inscribed radius R cos(pi / segments)), and the clock is reset to 0
+// when the drum starts turning (a mesh's angle is a function of time from 0).
 DrumBed make_drum_bed(const DrumBedOptions& opt);
 
 struct BenchResult {

@@ -208,7 +208,9 @@ void MeshQuery::resolve_hits(const Vec3& centre, double radius, ContactBuffer& o
   auto& hits = out.hits_;
   auto& kept = out.contacts_;
   std::sort(hits.begin(), hits.end(), [](const ContactBuffer::Hit& a, const ContactBuffer::Hit& b) { return a.triangle < b.triangle; });
-  const double coincide2 = 1e-18 * radius * radius;  // (1e-9 radius)^2
+  // Hits closer than 1e-6 R are one contact: on a flat region a face and an edge hit tie in
+  // floating point when their points are within ~sqrt(2 eps d x) of each other (1e-8..1e-7 R).
+  const double coincide2 = 1e-12 * radius * radius;  // (1e-6 radius)^2
   auto is_duplicate = [&](const ContactBuffer::Hit& h) {
     const std::uint32_t id = h.feature == Feature::edge     ? edge_ids_[h.triangle][h.local]
                              : h.feature == Feature::vertex ? corner_ids_[h.triangle][h.local]

@@ -15,7 +15,7 @@
 //   2. an edge hit is dropped when a triangle sharing that (welded) edge has a strictly
 //      closer point; a vertex hit, when a triangle sharing that vertex has one;
 //   3. of the remaining hits, one is kept per edge id and per vertex id, and a hit whose
-//      point coincides (within 1e-9 * radius) with an already kept contact is dropped;
+//      point coincides (within 1e-6 * radius) with an already kept contact is dropped;
 //      faces are taken first, then edges, then vertices. This removes the ties that
 //      rounding spreads over several triangles when the centre lies exactly over an edge
 //      or a vertex.
