@@ -14,11 +14,7 @@
 namespace grancal::mesh {
 namespace {
 
-void expect_near(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
+using testing::expect_near;
 
 // A flat 8 x 8 grid of cell h = 0.1 in z = 0, optionally moved by a rigid transform.
 struct Plane {

@@ -6,9 +6,18 @@
 #include <string_view>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include "grancal/mesh/triangle_mesh.hpp"
 
 namespace grancal::mesh::testing {
+
+// Component-wise EXPECT_NEAR.
+inline void expect_near(const Vec3& a, const Vec3& b, double tol) {
+  EXPECT_NEAR(a.x, b.x, tol);
+  EXPECT_NEAR(a.y, b.y, tol);
+  EXPECT_NEAR(a.z, b.z, tol);
+}
 
 // A fresh directory under the system temp dir, removed when the object goes away.
 class ScratchDir {

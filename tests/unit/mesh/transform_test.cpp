@@ -6,15 +6,12 @@
 
 #include "grancal/core/constants.hpp"
 #include "grancal/core/error.hpp"
+#include "unit/mesh/mesh_test_util.hpp"
 
 namespace grancal::mesh {
 namespace {
 
-void expect_near(const Vec3& a, const Vec3& b, double tol) {
-  EXPECT_NEAR(a.x, b.x, tol);
-  EXPECT_NEAR(a.y, b.y, tol);
-  EXPECT_NEAR(a.z, b.z, tol);
-}
+using testing::expect_near;
 
 TEST(Transform, RotationMatrixMatchesRodriguesFormula) {
   const Vec3 k = normalized(Vec3{1.0, -2.0, 0.5});
