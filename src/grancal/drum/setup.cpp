@@ -156,6 +156,17 @@ void add_mesh_walls(const spec::CaseSpec& c, DrumSetup& s) {
       throw InputError(m.where_file, e.what());
     }
     if (tri.triangles().empty()) throw InputError(m.where_file, "mesh " + m.file.string() + " has no triangles");
+    // a mesh that cannot touch the bed (entirely outside the drum's box) is a units or
+    // transform mistake, e.g. millimetres read as metres
+    const mesh::Aabb box = tri.bounding_box();
+    const double reach = s.drum_radius + 0.5 * s.drum_depth;
+    bool apart = false;
+    for (int d = 0; d < 3; ++d)
+      apart = apart || box.lo[d] > s.center[d] + reach || box.hi[d] < s.center[d] - reach;
+    if (apart)
+      throw InputError(m.where, fmt::format("mesh {} (bounding box [{:.4g}, {:.4g}, {:.4g}] .. [{:.4g}, {:.4g}, {:.4g}] m after "
+                                            "its transform) lies entirely outside the drum; check its scale and translation",
+                                            m.file.string(), box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z));
     s.display_meshes.push_back(tri);
     MeshWall w;
     w.name = m.name;

@@ -151,5 +151,18 @@ TEST(DrumSetup, MeshDrumBuildsMeshWalls) {
   EXPECT_EQ(s.rotating_walls, std::vector<int>{0});
 }
 
+// A drum written in millimetres but read as metres (scale 1000) cannot touch the bed.
+TEST(DrumSetup, MeshOutsideTheDrumRefused) {
+  testing::TempDir dir("far-mesh");
+  mesh::DrumSpec d;
+  d.diameter = 0.024;
+  d.depth = 0.012;
+  mesh::write_stl(dir.path() / "drum.stl", mesh::make_drum(d, false).shell, mesh::StlFormat::binary);
+  const std::string mesh_case = replace_line(
+      6, "depth_m = 0.012\nwalls = \"mesh\"\n[[drum.mesh]]\nfile = \"drum.stl\"\ntranslate_m = [1.0, 0.0, 0.0]\nrotates_with_drum = true");
+  const std::string name = (dir.path() / "m.toml").string();
+  expect_input_error([&] { small_setup({}, mesh_case, name); }, name, 8, "entirely outside the drum");
+}
+
 }  // namespace
 }  // namespace grancal::drum
