@@ -146,7 +146,7 @@ void add_mesh_walls(const spec::CaseSpec& c, DrumSetup& s) {
     load.rotation_axis = m.rotate_axis;
     load.rotation_angle = m.rotate_angle_deg * pi / 180.0;
     const Vec3 k = norm(m.rotate_axis) > 0.0 ? normalized(m.rotate_axis) : Vec3{0.0, 0.0, 1.0};
-    load.translation = rotate(m.translate_m, k, -load.rotation_angle) / 1.0;
+    load.translation = rotate(m.translate_m, k, -load.rotation_angle);
     mesh::TriangleMesh tri;
     try {
       tri = mesh::read_stl(m.file, load);

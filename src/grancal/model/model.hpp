@@ -32,7 +32,7 @@ struct MeshWall {
 inline constexpr int max_mesh_contacts = 6;
 
 struct NeighborSettings {
-  double skin = 0.0;     // Verlet skin [m]; 0 = choose 0.1 * smallest radius... set by builder
+  double skin = 0.0;     // Verlet skin [m]; 0 = the list is rebuilt whenever any particle moves
   int sort_every = 1;    // spatially re-sort the particle arrays every n-th rebuild (0 = never)
   bool rebuild_every_step = false;  // for verification: ignore the skin rule
 };
