@@ -332,8 +332,10 @@ class DrumRun {
     }
     if (o.vtk_interval_s > 0.0 && t >= c_.next_vtk) {
       c_.next_vtk += o.vtk_interval_s;
-      outputs_.write_vtk_frame(c_.vtk_index++, snapshot_of(state_));
-      if (o.images) outputs_.write_frame_image(c_.vtk_index - 1, snapshot_of(state_), flow_);
+      const io::Snapshot snap = snapshot_of(state_);
+      outputs_.write_vtk_frame(c_.vtk_index, snap);
+      if (o.images) outputs_.write_frame_image(c_.vtk_index, snap, flow_);
+      ++c_.vtk_index;
     }
   }
 
