@@ -1,5 +1,6 @@
 #include "grancal/campaign/job.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 
 #include <fstream>
@@ -180,7 +181,9 @@ RunRecord record_from_outcome(const Job& job, const JobOutcome& o) {
     r.angle = {number_field(a, "mean"), number_field(a, "std"), number_field(a, "stderr"),
                number_field(a, "upper"), number_field(a, "lower"), static_cast<int>(number_field(a, "samples"))};
     r.regime = s.value("regime", "");
-    r.steady_from_s = s.value("steady_from_s", 0.0);
+    // null when the run never became steady (its angle then averages every sample)
+    const auto steady = s.find("steady_from_s");
+    r.steady_from_s = steady != s.end() && steady->is_number() ? steady->get<double>() : NAN;
     r.simulated_s = s.value("simulated_s", 0.0);
     r.wall_s = s.value("wall_s", o.wall_s);
     r.particles = s.value("particles", 0L);

@@ -85,7 +85,8 @@ std::string runs_csv(const CampaignSpec& spec, const std::vector<RunRecord>& run
     out += fmt::format("{},{},{}", r.run, r.point, r.rpm);
     for (double v : r.params) out += fmt::format(",{}", v);
     out += fmt::format(",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.status, r.angle.mean, r.angle.std, r.angle.stderr_,
-                       r.angle.upper, r.angle.lower, r.angle.samples, csv_text(r.regime), r.steady_from_s, r.wall_s,
+                       r.angle.upper, r.angle.lower, r.angle.samples, csv_text(r.regime),
+                       std::isfinite(r.steady_from_s) ? fmt::format("{}", r.steady_from_s) : std::string(), r.wall_s,
                        r.simulated_s, r.particles, r.lost_particles, r.bed_reused ? 1 : 0, csv_text(r.grancal_version),
                        csv_text(r.message));
   }

@@ -1,5 +1,6 @@
 #include "grancal/campaign/store.hpp"
 
+#include <cmath>
 #include <sqlite3.h>
 #include <unistd.h>
 
@@ -78,7 +79,10 @@ class Statement {
     check(db_, rc, "step");
     return rc == SQLITE_ROW;
   }
-  double real(int c) const { return sqlite3_column_double(stmt_, c); }
+  // NULL (SQLite stores a bound NaN as NULL) reads back as NaN
+  double real(int c) const {
+    return sqlite3_column_type(stmt_, c) == SQLITE_NULL ? NAN : sqlite3_column_double(stmt_, c);
+  }
   int integer(int c) const { return sqlite3_column_int(stmt_, c); }
   long int64(int c) const { return static_cast<long>(sqlite3_column_int64(stmt_, c)); }
   std::string text(int c) const {

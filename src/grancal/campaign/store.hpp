@@ -25,7 +25,7 @@ struct RunRecord {
   std::string status;           // "ok" or "failed"
   AngleStats angle;
   std::string regime;
-  double steady_from_s = 0.0;
+  double steady_from_s = 0.0;   // NaN (NULL in the table): the run never became steady
   double wall_s = 0.0;
   double simulated_s = 0.0;
   long particles = 0;

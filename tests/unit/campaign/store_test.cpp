@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
+#include "grancal/campaign/job.hpp"
 #include "grancal/core/error.hpp"
 #include "test_util.hpp"
 
@@ -29,6 +31,7 @@ RunRecord sample_run(int run) {
   r.status = "ok";
   r.angle = {41.2, 0.8, 0.16, 43.0, 39.5, 25};
   r.regime = "rolling";
+  r.steady_from_s = 0.5;
   r.wall_s = 12.5;
   r.particles = 20355;
   r.bed_reused = true;
@@ -51,6 +54,32 @@ TEST(Store, RoundTripsRunsInRunOrder) {
   EXPECT_EQ(runs[1].regime, "rolling");
   EXPECT_EQ(runs[1].particles, 20355);
   EXPECT_TRUE(runs[1].bed_reused);
+}
+
+// A run that never became steady: its summary.json has "steady_from_s": null. It is a
+// finished run (status ok), stored with a NULL steady_from_s that reads back as NaN.
+TEST(Store, ARunThatNeverBecameSteadyIsRecordedAsOk) {
+  Job job;
+  job.run = 3;
+  job.point = 2;
+  job.rpm = 20;
+  job.params = {0.1, 0.5};
+  JobOutcome outcome;
+  outcome.ok = true;
+  outcome.summary = nlohmann::json::parse(R"({"angle_deg": {"mean": 25.6, "std": 5.6, "stderr": 1.8, "upper": 21.7,
+      "lower": 28.7, "samples": 301}, "regime": "rolling", "steady_from_s": null, "simulated_s": 3.0,
+      "particles": 2000, "lost_particles": 0})");
+  const RunRecord r = record_from_outcome(job, outcome);
+  EXPECT_EQ(r.status, "ok") << r.message;
+  EXPECT_TRUE(std::isnan(r.steady_from_s));
+  ScratchDir dir("store-unsteady");
+  Store s = Store::create(dir.path() / "c.sqlite", "unit", "abc", {"rolling", "static"});
+  s.record(r);
+  s.record(sample_run(4));  // steady from 0.5 s
+  ASSERT_EQ(s.runs().size(), 2u);
+  EXPECT_TRUE(std::isnan(s.runs()[0].steady_from_s));
+  EXPECT_DOUBLE_EQ(s.runs()[0].angle.mean, 25.6);
+  EXPECT_DOUBLE_EQ(s.runs()[1].steady_from_s, 0.5);
 }
 
 TEST(Store, ARetriedRunReplacesItsRow) {
