@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "grancal/analysis/flow_analyzer.hpp"
 #include "grancal/analysis/image.hpp"
+#include "grancal/core/atomic_file.hpp"
 #include "grancal/core/error.hpp"
 #include "grancal/core/log.hpp"
 #include "grancal/io/liggghts_dump.hpp"
@@ -30,7 +31,7 @@ namespace fs = std::filesystem;
 
 struct AnalyzeOptions {
   std::vector<std::string> paths;
-  std::string center = "0,0,0", axis = "y", png, colour_by = "speed", case_file;
+  std::string center = "0,0,0", axis = "y", png, colour_by = "speed", case_file, series;
   double radius = 0, depth = 0, rpm = 0, dt = 0, exclude_wall_fraction = 0.15;
   bool json = false;
 };
@@ -203,6 +204,8 @@ nlohmann::json to_json(const analysis::FlowSummary& s, const std::string& high_s
                     {"upper", null_if_nan(s.upper_deg)}, {"lower", null_if_nan(s.lower_deg)},
                     {"dynamic", null_if_nan(s.dynamic_deg)}, {"samples", s.summarised}};
   j["samples_total"] = s.samples;
+  j["first_avalanche_s"] = null_if_nan(s.first_avalanche_s);
+  j["mean_particle_speed_m_s"] = null_if_nan(f.snapshot.mean_speed);
   j["steady_from_s"] = s.status.steady ? nlohmann::json(s.status.steady_from_time) : nlohmann::json(nullptr);
   j["high_side"] = high_side;
   j["regime"] = std::string(analysis::to_string(s.regime));
@@ -220,6 +223,18 @@ nlohmann::json to_json(const analysis::FlowSummary& s, const std::string& high_s
   return j;
 }
 
+// One CSV row per analysed snapshot, written atomically.
+void write_series_csv(const std::string& path, const std::vector<analysis::FlowSample>& samples) {
+  write_file_atomically(path, [&](std::ostream& out) {
+    out << "time_s,angle_deg,upper_deg,lower_deg,curvature_normalized,mean_speed_m_s,wall_slip,airborne_share,"
+           "flowing_share\n";
+    for (const analysis::FlowSample& s : samples)
+      out << fmt::format("{:.6g},{:.4f},{:.4f},{:.4f},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g}\n", s.time, s.angle.angle_deg,
+                         s.angle.upper_deg, s.angle.lower_deg, s.angle.curvature_normalized, s.features.mean_speed,
+                         s.features.wall_slip, s.features.airborne_share, s.features.flowing_share);
+  });
+}
+
 void print_text(const analysis::FlowSummary& s, const std::string& high_side) {
   const auto& st = s.status;
   const auto& f = s.features;
@@ -228,6 +243,8 @@ void print_text(const analysis::FlowSummary& s, const std::string& high_side) {
              st.steady ? fmt::format(", steady from {:.4g} s", st.steady_from_time) : ", NOT steady", high_side);
   fmt::print("upper {:.2f} deg, lower {:.2f} deg, dynamic (mean) {:.2f} deg\n", s.upper_deg, s.lower_deg, s.dynamic_deg);
   fmt::print("regime: {} (Froude {:.4g})\n", analysis::to_string(s.regime), f.froude);
+  fmt::print("mean particle speed {:.4g} m/s; first avalanche {}\n", f.snapshot.mean_speed,
+             std::isfinite(s.first_avalanche_s) ? fmt::format("at t = {:.4g} s", s.first_avalanche_s) : std::string("none"));
   fmt::print("features: wall slip {:.3f}, airborne {:.4f}, carried over the top {:.4f}, flowing {:.3f}, "
              "avalanches {} (mean drop {:.2f} deg), curvature kR {:.3f}, S-shape {:.2f} deg\n",
              f.snapshot.wall_slip, f.snapshot.airborne_share, f.snapshot.carried_over_top_share,
@@ -250,6 +267,7 @@ void run_analyze(const AnalyzeOptions& o) {
     img.colour_by = o.colour_by == "type" ? analysis::ColourBy::type : analysis::ColourBy::speed;
     analysis::write_cross_section_png(o.png, last, analyzer.frame(), &analyzer.samples().back().angle, img);
   }
+  if (!o.series.empty()) write_series_csv(o.series, analyzer.samples());
   if (o.json) fmt::print("{}\n", to_json(s, high_side).dump(2));
   else print_text(s, high_side);
 }
@@ -275,6 +293,7 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--png", opts->png, "write a cross-section image of the last snapshot");
   cmd->add_option("--colour-by", opts->colour_by, "image colours: speed or type")->check(CLI::IsMember({"speed", "type"}));
   cmd->add_flag("--json", opts->json, "print JSON instead of text");
+  cmd->add_option("--series", opts->series, "write the measurement of every snapshot to this CSV file");
   cmd->callback([opts] { run_analyze(*opts); });
 }
 

@@ -48,7 +48,7 @@ FlowSummary FlowAnalyzer::summary() const {
   out.status = monitor_.status();
   out.samples = samples_.size();
   const std::size_t first = out.status.steady ? out.status.steady_from_index : 0;
-  Mean upper, lower, slope, slip, airborne, carried, flowing, curvature, s_shape;
+  Mean upper, lower, slope, slip, airborne, carried, flowing, speed, curvature, s_shape;
   std::vector<double> times, angles;
   for (std::size_t k = first; k < samples_.size(); ++k) {
     const FlowSample& s = samples_[k];
@@ -59,6 +59,7 @@ FlowSummary FlowAnalyzer::summary() const {
     airborne.add(s.features.airborne_share);
     carried.add(s.features.carried_over_top_share);
     flowing.add(s.features.flowing_share);
+    speed.add(s.features.mean_speed);
     curvature.add(s.angle.curvature_normalized);
     s_shape.add(s.angle.s_shape_deg);
     times.push_back(s.time);
@@ -75,8 +76,15 @@ FlowSummary FlowAnalyzer::summary() const {
   f.snapshot.airborne_share = airborne.value();
   f.snapshot.carried_over_top_share = carried.value();
   f.snapshot.flowing_share = flowing.value();
+  f.snapshot.mean_speed = speed.value();
   f.snapshot.rotation_sense = samples_.back().features.rotation_sense;
   f.series = measure_series_features(times, angles, settings_.features);
+  std::vector<double> all_times, all_angles;
+  for (const FlowSample& s : samples_) {
+    all_times.push_back(s.time);
+    all_angles.push_back(s.angle.angle_deg);
+  }
+  out.first_avalanche_s = measure_series_features(all_times, all_angles, settings_.features).first_avalanche_s;
   f.curvature_normalized = curvature.value();
   f.s_shape_deg = s_shape.value();
   out.regime = classify_regime(f, settings_.thresholds);

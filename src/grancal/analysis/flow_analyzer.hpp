@@ -38,6 +38,8 @@ struct FlowSummary {
   std::size_t samples = 0;     // all samples added
   std::size_t summarised = 0;  // samples averaged (the steady ones when steady)
   RegimeFeatures features;     // means over the summarised samples; series from them too
+  double first_avalanche_s = NAN;  // start of the first avalanche over all samples (the
+                                   // time the bed first fails); NaN without one
   Regime regime = Regime::rolling;
 };
 

@@ -49,6 +49,7 @@ SnapshotFeatures measure_snapshot_features(const io::Snapshot& s, const DrumFram
   const double d = 2 * io::mean_radius(s), R = frame.radius();
   const double w = known(rpm) ? 2 * pi * rpm / 60 : NAN;
   std::size_t airborne = 0, carried = 0, inside = 0;
+  double speed_sum = 0;
   WallMotion wall;
   std::vector<std::size_t> bed;
   for (std::size_t i = 0; i < s.size(); ++i) {
@@ -56,6 +57,7 @@ SnapshotFeatures measure_snapshot_features(const io::Snapshot& s, const DrumFram
     const double r = std::hypot(q.u, q.v);
     if (r > R) continue;
     ++inside;
+    speed_sum += norm(s.velocity[i]);
     const bool near_wall = r >= R - cfg.wall_band_diameters * d;
     const double h = height_above_surface(a, q);
     if (h > cfg.gap_diameters * d) {
@@ -76,6 +78,7 @@ SnapshotFeatures measure_snapshot_features(const io::Snapshot& s, const DrumFram
   if (inside == 0) throw Error("regime features: no particle lies inside the drum");
   f.airborne_share = static_cast<double>(airborne) / static_cast<double>(inside);
   f.carried_over_top_share = static_cast<double>(carried) / static_cast<double>(inside);
+  f.mean_speed = speed_sum / static_cast<double>(inside);
   if (wall.count > 0) wall.mean_ratio /= static_cast<double>(wall.count);
   f.rotation_sense = wall.mean_ratio > 0 ? 1 : (wall.mean_ratio < 0 ? -1 : 0);
   if (!known(rpm)) {
@@ -111,7 +114,7 @@ SeriesFeatures measure_series_features(std::span<const double> t, std::span<cons
     while (k + 1 < x.size() && x[k + 1] < x[k]) ++k;  // a run of falling samples
     const double drop = x[start] - x[k];
     if (drop >= cfg.avalanche_drop_deg) {
-      if (f.avalanches == 0) first_start = t[start];
+      if (f.avalanches == 0) first_start = f.first_avalanche_s = t[start];
       last_start = t[start];
       ++f.avalanches;
       total_drop += drop;

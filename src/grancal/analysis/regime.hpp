@@ -15,8 +15,10 @@
 //    more than gap_diameters * d above the surface line.
 //  - flowing_share: share of bed particles whose velocity differs from solid-body rotation
 //    w x (p - c) by more than flowing_speed_fraction * w R. NaN without a drum speed.
+//  - mean_speed: mean |v| of the particles inside the drum (m/s).
 // Series features (measure_series_features): avalanches are runs of falling angle whose
-// total fall exceeds avalanche_drop_deg.
+// total fall exceeds avalanche_drop_deg; the first one starts at first_avalanche_s.
+#include <cmath>
 #include <cstddef>
 #include <span>
 #include <string_view>
@@ -45,6 +47,7 @@ struct SnapshotFeatures {
   double airborne_share = 0;
   double carried_over_top_share = 0;
   double flowing_share = 0;
+  double mean_speed = 0;  // m/s
   int rotation_sense = 0;  // +1 / -1: bed near the wall turns positively / negatively about the axis; 0 unknown
 };
 
@@ -57,6 +60,7 @@ struct SeriesFeatures {
   double avalanche_mean_drop_deg = 0;  // mean fall per avalanche
   double avalanche_period_s = 0;       // mean time between avalanche starts (0 with < 2)
   double angle_range_deg = 0;          // max - min of the series
+  double first_avalanche_s = NAN;      // start of the first avalanche; NaN without one
 };
 SeriesFeatures measure_series_features(std::span<const double> times, std::span<const double> angles_deg,
                                        const FeatureSettings& settings = {});

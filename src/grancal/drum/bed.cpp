@@ -7,11 +7,49 @@
 #include "grancal/core/atomic_file.hpp"
 #include "grancal/core/binary_io.hpp"
 #include "grancal/core/error.hpp"
+#include "grancal/io/liggghts_dump.hpp"
 
 namespace grancal::drum {
 namespace {
 constexpr std::uint32_t bed_magic = 0x47434244;  // "GCBD"
 constexpr std::uint32_t bed_version = 1;
+
+bool is_liggghts_dump(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  return first.rfind("ITEM: TIMESTEP", 0) == 0;
+}
+
+// The last timestep of a LIGGGHTS dump as the bed (see bed.hpp).
+void read_liggghts_bed(const std::filesystem::path& path, const DrumSetup& setup, State& s) {
+  std::vector<io::Snapshot> steps = io::read_liggghts_dump(path, 1.0);  // times unused
+  const io::Snapshot& d = steps.back();
+  std::vector<int> particle_types;  // LIGGGHTS type k -> case material particle_types[k - 1]
+  for (std::size_t m = 0; m < setup.scene.materials.size(); ++m)
+    if (!setup.scene.materials[m].is_wall) particle_types.push_back(static_cast<int>(m));
+  const Vec3 axis = setup.axis;
+  s = State{};
+  for (std::size_t i = 0; i < d.size(); ++i) {
+    const int t = d.type[i];
+    if (t < 1 || t > static_cast<int>(particle_types.size()))
+      throw Error(fmt::format("{}: atom {} has LIGGGHTS type {}, but the case has {} particle type(s) (type k is the "
+                              "case's k-th particle type)",
+                              path.string(), d.id[i], t, particle_types.size()));
+    const Vec3 rel = d.position[i] - setup.center;
+    const double along = dot(rel, axis), across = norm(rel - axis * along);
+    if (across > setup.drum_radius || std::abs(along) > 0.5 * setup.drum_depth)
+      throw Error(fmt::format("{}: atom {} at ({:.4g}, {:.4g}, {:.4g}) m lies outside the case's drum (radius {} m, "
+                              "depth {} m)",
+                              path.string(), d.id[i], d.position[i].x, d.position[i].y, d.position[i].z,
+                              setup.drum_radius, setup.drum_depth));
+    const int type = particle_types[static_cast<std::size_t>(t - 1)];
+    const Vec3 w = d.has_omega() ? d.omega[i] : Vec3{};
+    s.particles.add_with_id(static_cast<ParticleId>(d.id[i]), type, d.radius[i], setup.scene.materials[type].density,
+                            d.position[i], d.velocity[i], w);
+  }
+  s.particles_changed();
+}
 }  // namespace
 
 void write_bed(const std::filesystem::path& path, const DrumSetup& setup, const State& s) {
@@ -29,6 +67,7 @@ void write_bed(const std::filesystem::path& path, const DrumSetup& setup, const 
 }
 
 void read_bed(const std::filesystem::path& path, const DrumSetup& setup, State& s) {
+  if (is_liggghts_dump(path)) return read_liggghts_bed(path, setup, s);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot open the settled bed " + path.string());
   BinaryReader r(in, path.string());

@@ -85,7 +85,7 @@ struct RunCounters {
 };
 
 constexpr std::uint32_t checkpoint_magic = 0x47434350;  // "GCCP"
-constexpr std::uint32_t checkpoint_version = 1;
+constexpr std::uint32_t checkpoint_version = 2;  // 2: FlowSample holds mean_speed
 
 io::Snapshot snapshot_of(const State& s) {
   const ParticleStore& p = s.particles;
@@ -381,7 +381,9 @@ class DrumRun {
     j["steady"] = f.status.steady;
     j["steady_from_s"] = f.status.steady ? nlohmann::json(f.status.steady_from_time) : nlohmann::json(nullptr);
     j["regime"] = std::string(analysis::to_string(f.regime));
+    j["first_avalanche_s"] = std::isfinite(f.first_avalanche_s) ? nlohmann::json(f.first_avalanche_s) : nlohmann::json(nullptr);
     const analysis::RegimeFeatures& r = f.features;
+    j["mean_particle_speed_m_s"] = r.snapshot.mean_speed;
     j["regime_features"] = {{"froude", r.froude}, {"wall_slip", r.snapshot.wall_slip}, {"airborne_share", r.snapshot.airborne_share},
                             {"carried_over_top_share", r.snapshot.carried_over_top_share},
                             {"flowing_share", r.snapshot.flowing_share}, {"avalanches", r.series.avalanches},

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "grancal/analysis/flow_analyzer.hpp"
 #include "grancal/core/random.hpp"
 #include "synthetic_bed.hpp"
@@ -43,6 +45,23 @@ TEST(Regime, SolidBodyRotationIsNotCascading) {
   EXPECT_NE(s.regime, Regime::cascading);
   EXPECT_EQ(s.regime, Regime::slumping);
   EXPECT_FALSE(s.status.steady);  // the angle keeps rising
+  EXPECT_TRUE(std::isnan(s.first_avalanche_s));
+
+  // mean speed of a solid body: mean of w r over the particles inside the drum
+  const io::Snapshot last = solid_body_bed(35, cfg.rpm, 0.2);
+  const double w = 2 * pi * cfg.rpm / 60;
+  double expected = 0;
+  std::size_t inside = 0;
+  for (const Vec3& p : last.position) {
+    const double r = std::hypot(p.x, p.z);
+    if (r > spec.drum_radius) continue;
+    expected += w * r;
+    ++inside;
+  }
+  expected /= static_cast<double>(inside);
+  EXPECT_GT(inside, 100u);
+  FlowAnalyzer one(testing::geometry_of(spec), cfg);
+  EXPECT_NEAR(one.add(last).features.mean_speed, expected, 1e-12 * expected);
 }
 
 TEST(Regime, SlumpingAngleSeriesIsSlumping) {
@@ -59,6 +78,7 @@ TEST(Regime, SlumpingAngleSeriesIsSlumping) {
   EXPECT_EQ(f.series.avalanches, 7u);  // drops at i = 25, 50, ..., 175
   EXPECT_NEAR(f.series.avalanche_mean_drop_deg, 8.0, 1e-9);
   EXPECT_NEAR(f.series.avalanche_period_s, 0.25, 1e-9);
+  EXPECT_NEAR(f.series.first_avalanche_s, 0.24, 1e-12);  // the fall from i = 24 to 25
   EXPECT_EQ(classify_regime(f), Regime::slumping);
 }
 
@@ -73,6 +93,7 @@ TEST(Regime, NoisyRollingSeriesHasNoAvalanches) {
   f.snapshot.flowing_share = 0.2;
   f.series = measure_series_features(t, x);
   EXPECT_EQ(f.series.avalanches, 0u);
+  EXPECT_TRUE(std::isnan(f.series.first_avalanche_s));
   EXPECT_EQ(classify_regime(f), Regime::rolling);
   f.s_shape_deg = 6;
   EXPECT_EQ(classify_regime(f), Regime::cascading);
