@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages grancal needs, if any is missing. Sourced by run.sh and test.sh.
+# Installs the Debian 12 packages grancal needs, if any is missing. Run by run.sh and test.sh;
+# the validation scripts add theirs with GRANCAL_EXTRA_PACKAGES="liggghts gnuplot-nox ...".
 set -euo pipefail
 GRANCAL_PACKAGES=(
   g++ cmake make pkg-config
   libfmt-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev
   libeigen3-dev libnlopt-cxx-dev libopenmpi-dev openmpi-bin
   libsqlite3-dev sqlite3 libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
+  ${GRANCAL_EXTRA_PACKAGES:-}
 )
 missing=()
 for p in "${GRANCAL_PACKAGES[@]}"; do

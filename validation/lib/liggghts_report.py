@@ -1,0 +1,165 @@
+#!/usr/bin/env python3
+"""The docs/VALIDATION.md section of validation/liggghts-drum (standard library only).
+
+  liggghts_report.py OUT ROTATION_S MACHINE  > section.md
+
+Reads OUT/{liggghts,grancal}-analyze.json and -series.csv (grancal analyze of both runs),
+the LIGGGHTS thermo log (drum torque f_cad[5]) and the grancal series.csv (drive torque),
+the speed runs under OUT/speed, and plots the angle and torque series with gnuplot.
+"""
+import csv
+import glob
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+out, rot, machine = sys.argv[1], float(sys.argv[2]), sys.argv[3]
+docs = os.path.join(os.path.dirname(__file__), "..", "..", "docs", "validation")
+lig_dir, gc_dir = os.path.join(out, "liggghts"), os.path.join(out, "grancal")
+
+
+def load(name):
+    return json.load(open(os.path.join(out, name)))
+
+
+def read_thermo(log):
+    """Thermo blocks of a LIGGGHTS log: list of (header, rows)."""
+    blocks, header = [], None
+    for line in open(log):
+        f = line.split()
+        if f and f[0] == "Step":
+            header, rows = f, []
+            blocks.append((header, rows))
+        elif header and f and re.fullmatch(r"-?\d+", f[0]) and len(f) == len(header):
+            try:
+                rows.append([float(x) for x in f])
+            except ValueError:
+                header = None
+        elif f[:2] == ["Loop", "time"]:
+            header = None
+    return blocks
+
+
+def loop_rate(log):
+    """Particle-steps per second of the last 'Loop time' line of a LIGGGHTS log."""
+    m = None
+    for line in open(log):
+        r = re.match(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", line)
+        if r:
+            m = r
+    t, procs, steps, atoms = float(m[1]), int(m[2]), int(m[3]), int(m[4])
+    return atoms * steps / t, t
+
+
+def fmt(v, d=2):
+    return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{d}f}"
+
+
+lig, gc = load("liggghts-analyze.json"), load("grancal-analyze.json")
+gc_summary = json.load(open(os.path.join(gc_dir, "summary.json")))
+
+# drum torque: LIGGGHTS -f_cad[5] (the bed's torque on the turning mesh, about +y through
+# the origin), grancal drive_torque_nm; both averaged over each run's steady part
+blocks = read_thermo(os.path.join(lig_dir, "post", "log.main"))
+head, rows = blocks[-1]
+ci = head.index("cad[5]") if "cad[5]" in head else head.index("f_cad[5]")
+lig_torque = [(r[0] * 1e-6, -r[ci]) for r in rows]
+gc_torque = [(float(r["time_s"]), float(r["drive_torque_nm"])) for r in csv.DictReader(open(os.path.join(gc_dir, "series.csv")))]
+
+
+def steady_from(j):
+    return j["steady_from_s"] if j["steady_from_s"] is not None else 0.0
+
+
+def mean_after(series, t0):
+    v = [y for t, y in series if t >= t0]
+    return sum(v) / len(v) if v else float("nan")
+
+
+lt, gt = mean_after(lig_torque, steady_from(lig)), mean_after(gc_torque, steady_from(gc))
+
+# angles: time averages over each run's steady part with their block-averaged standard errors
+la, ga = lig["angle_deg"], gc["angle_deg"]
+diff = ga["mean"] - la["mean"]
+uc = math.hypot(la["stderr"], ga["stderr"])
+ratio = abs(diff) / uc if uc > 0 else float("inf")
+
+# speed
+speed = []
+for n in (1, 2):
+    lr, lt_s = loop_rate(os.path.join(out, "speed", f"liggghts-{n}.log"))
+    s = json.load(open(os.path.join(out, "speed", f"grancal-{n}", "summary.json")))
+    speed.append((n, lr, s["particle_steps_per_s"]))
+
+# plots
+lig_series = os.path.join(out, "liggghts-series.csv")
+gc_series = os.path.join(out, "grancal-series.csv")
+lig_tq = os.path.join(out, "liggghts-torque.dat")
+with open(lig_tq, "w") as f:
+    for t, y in lig_torque:
+        f.write(f"{t} {y}\n")
+plot = f"""
+set terminal pngcairo size 900,420 font ",10"
+set datafile separator ","
+set output "{docs}/liggghts-drum-angle.png"
+set xlabel "time since the drum started (s)"
+set ylabel "angle of repose (deg)"
+set key bottom right
+set grid
+plot "{lig_series}" skip 1 using 1:2 with linespoints pt 7 ps 0.4 title "LIGGGHTS 3.8", \\
+     "{gc_series}" skip 1 using 1:2 with linespoints pt 5 ps 0.4 title "grancal"
+set output "{docs}/liggghts-drum-torque.png"
+set ylabel "drive torque (N m)"
+plot "{gc_dir}/series.csv" skip 1 using 1:5 with lines title "grancal", \\
+     "{lig_tq}" using 1:2 with lines datafile separator " " title "LIGGGHTS 3.8 (-f_cad[5])"
+"""
+subprocess.run(["gnuplot"], input=plot, text=True, check=True)
+
+wall_lig = open(os.path.join(lig_dir, "wall_s")).read().strip()
+ranks = open(os.path.join(lig_dir, "ranks")).read().strip()
+print(f"""## LIGGGHTS 3.8 side by side on the thesis's sugar drum
+
+`validation/liggghts-drum --rotation-s {rot:g}`; LIGGGHTS run at commit {open(os.path.join(lig_dir, "commit")).read().strip()},
+grancal run at commit {open(gc_dir + ".commit").read().strip()}; machine: {machine}.
+
+Case: `validation/liggghts/in.sugar_drum` (the shared deck, plus torque output) and its mirror
+`validation/cases/sugar-drum-liggghts.toml`: 12,000 spheres of 0.53 mm, 48 mm x 25 mm drum at
+30 rpm, static front plate, Hertz-Mindlin with history, EPSD2 rolling friction between
+particles and none at the walls, mu 0.5, mu_r 1.0, e 0.16, dt 1e-6 s. LIGGGHTS fills and
+settles the bed (insert/pack, 0.08 s); **both codes rotate that same bed** (grancal
+`--from-bed post/dump.settled`, which starts without LIGGGHTS's contact histories) for
+{rot:g} s. Both angle series are measured by the same `grancal analyze` (LIGGGHTS from its
+dumps every 0.01 s, grancal from its VTK frames every 0.01 s). Wall times of the long runs:
+LIGGGHTS {float(wall_lig)/60:.1f} min on {ranks} rank(s) (fill, settle and rotation), grancal
+{gc_summary["wall_s"]/60:.1f} min on {gc_summary["threads"]} thread(s) (rotation).
+
+| quantity | LIGGGHTS 3.8 | grancal | difference |
+|---|---|---|---|
+| angle of repose (deg), mean +- standard error | {fmt(la["mean"])} +- {fmt(la["stderr"])} | {fmt(ga["mean"])} +- {fmt(ga["stderr"])} | {diff:+.2f} = {ratio:.1f} combined standard errors ({uc:.2f} deg) |
+| angle std over the averaged part (deg) | {fmt(la["std"])} | {fmt(ga["std"])} | |
+| samples averaged / steady from (s) | {la["samples"]} / {fmt(lig["steady_from_s"], 2)} | {ga["samples"]} / {fmt(gc["steady_from_s"], 2)} | |
+| upper / lower angle (deg) | {fmt(la["upper"])} / {fmt(la["lower"])} | {fmt(ga["upper"])} / {fmt(ga["lower"])} | |
+| first avalanche (s after start) | {fmt(lig["first_avalanche_s"], 2)} | {fmt(gc["first_avalanche_s"], 2)} | |
+| mean particle speed (m/s), steady part | {fmt(lig["mean_particle_speed_m_s"], 4)} | {fmt(gc["mean_particle_speed_m_s"], 4)} | {100 * (gc["mean_particle_speed_m_s"] / lig["mean_particle_speed_m_s"] - 1):+.1f} % |
+| drive torque (mN m), steady part | {1e3 * lt:.3f} | {1e3 * gt:.3f} | {100 * (gt / lt - 1):+.1f} % |
+| regime | {lig["regime"]} | {gc["regime"]} | |
+
+The angles agree within their combined standard uncertainty if the difference is at most 1
+combined standard error (about 68 % coverage), within its 95 % interval at 2.
+
+![angle series](validation/liggghts-drum-angle.png)
+![drive torque](validation/liggghts-drum-torque.png)
+
+Last frames: ![LIGGGHTS](validation/liggghts-drum-liggghts.png) ![grancal](validation/liggghts-drum-grancal.png)
+
+Speed, 0.02 s of rotation from the settled bed (20,000 steps of 12,000 spheres), measured one
+after the other in the same script run; LIGGGHTS with a 0.5 mm skin (same physics as the
+thesis's 2 mm, 3.3x faster), grancal with its case's 0.1 mm skin, particle-steps per second:
+
+| cores | LIGGGHTS 3.8 (MPI ranks) | grancal (OpenMP threads) | grancal / LIGGGHTS |
+|---|---|---|---|""")
+for n, lr, gr in speed:
+    print(f"| {n} | {lr / 1e6:.2f} M | {gr / 1e6:.2f} M | {gr / lr:.2f}x |")
