@@ -64,7 +64,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--set", opt->overrides, "override a case key, e.g. --set materials.pair.particle.particle.mu=0.75 (repeatable)");
   cmd->add_option("--out,-o", opt->out, "run folder")->capture_default_str();
   cmd->add_option("--threads,-t", opt->threads, "OpenMP threads (default: all cores)");
-  cmd->add_option("--from-bed", opt->from_bed, "start from a settled bed (settled_bed.bin of a --settle-only run)");
+  cmd->add_option("--from-bed", opt->from_bed, "start from a settled bed: settled_bed.bin of a --settle-only run, or a LIGGGHTS dump custom file (its last step; LIGGGHTS type k = the case's k-th particle type)");
   cmd->add_flag("--settle-only", opt->settle_only, "fill and settle, write OUT/settled_bed.bin, stop");
   cmd->add_option("--early-stop-stderr", opt->early_stop, "stop rotating once the angle's standard error is below DEG");
   cmd->add_option("--resume", opt->resume, "continue the interrupted run in DIR from its checkpoint");

@@ -8,11 +8,15 @@ VAL_DOCS="$VAL_REPO/docs/validation"
 mkdir -p "$VAL_OUT" "$VAL_DOCS"
 
 # Debian packages beyond grancal's own: LIGGGHTS for the side-by-side, gnuplot for plots.
+# grancal is built (Release) in GRANCAL_BUILD_DIR, by default build/ as ./run.sh does; an
+# existing build folder of another configuration is reused as it is configured.
 val_setup() {
   GRANCAL_EXTRA_PACKAGES="liggghts gnuplot-nox python3 openmpi-bin" bash "$VAL_REPO/scripts/deps.sh"
-  cmake -S "$VAL_REPO" -B "$VAL_REPO/build" -DCMAKE_BUILD_TYPE=Release -DGRANCAL_BUILD_TESTS=OFF >/dev/null
-  cmake --build "$VAL_REPO/build" -j"$(nproc)" --target grancal_cli >/dev/null
-  GRANCAL="$VAL_REPO/build/bin/grancal"
+  local build="${GRANCAL_BUILD_DIR:-$VAL_REPO/build}"
+  [ -f "$build/CMakeCache.txt" ] || cmake -S "$VAL_REPO" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGRANCAL_BUILD_TESTS=OFF >/dev/null
+  grep -q "CMAKE_BUILD_TYPE:STRING=Release" "$build/CMakeCache.txt" || { echo "validation: $build is not a Release build" >&2; exit 2; }
+  cmake --build "$build" -j"$(nproc)" --target grancal_cli >/dev/null
+  GRANCAL="$build/bin/grancal"
 }
 
 # "abc1234" or "abc1234+changes" when the tree differs from the commit.

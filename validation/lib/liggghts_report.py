@@ -63,7 +63,7 @@ gc_summary = json.load(open(os.path.join(gc_dir, "summary.json")))
 
 # drum torque: LIGGGHTS -f_cad[5] (the bed's torque on the turning mesh, about +y through
 # the origin), grancal drive_torque_nm; both averaged over each run's steady part
-blocks = read_thermo(os.path.join(lig_dir, "post", "log.main"))
+blocks = read_thermo(os.path.join(lig_dir, "post", "log.rotate"))
 head, rows = blocks[-1]
 ci = head.index("cad[5]") if "cad[5]" in head else head.index("f_cad[5]")
 lig_torque = [(r[0] * 1e-6, -r[ci]) for r in rows]
@@ -118,7 +118,10 @@ plot "{gc_dir}/series.csv" skip 1 using 1:5 with lines title "grancal", \\
 """
 subprocess.run(["gnuplot"], input=plot, text=True, check=True)
 
-wall_lig = open(os.path.join(lig_dir, "wall_s")).read().strip()
+wall_lig = float(open(os.path.join(lig_dir, "wall_s")).read())
+fill_lig = float(open(os.path.join(lig_dir, "fill_wall_s")).read())
+notes_file = os.path.join(lig_dir, "notes")
+notes = open(notes_file).read().strip() if os.path.exists(notes_file) else ""
 ranks = open(os.path.join(lig_dir, "ranks")).read().strip()
 print(f"""## LIGGGHTS 3.8 side by side on the thesis's sugar drum
 
@@ -133,8 +136,9 @@ settles the bed (insert/pack, 0.08 s); **both codes rotate that same bed** (gran
 `--from-bed post/dump.settled`, which starts without LIGGGHTS's contact histories) for
 {rot:g} s. Both angle series are measured by the same `grancal analyze` (LIGGGHTS from its
 dumps every 0.01 s, grancal from its VTK frames every 0.01 s). Wall times of the long runs:
-LIGGGHTS {float(wall_lig)/60:.1f} min on {ranks} rank(s) (fill, settle and rotation), grancal
-{gc_summary["wall_s"]/60:.1f} min on {gc_summary["threads"]} thread(s) (rotation).
+LIGGGHTS {fill_lig/60:.1f} min to fill and settle, {wall_lig/60:.1f} min to rotate on {ranks} rank(s); grancal
+{gc_summary["wall_s"]/60:.1f} min to rotate on {gc_summary["threads"]} thread(s) ({gc_summary["particle_steps_per_s"]/1e6:.2f} M particle-steps/s).
+{notes}
 
 | quantity | LIGGGHTS 3.8 | grancal | difference |
 |---|---|---|---|

@@ -49,4 +49,5 @@ print("Upper / lower angles and features per speed: " + "; ".join(
 print()
 print(" ".join(f"![{rpm} rpm](validation/{section}-{rpm}rpm.png)" for rpm in speeds))
 print()
-print("Cross-sections of the last frame, beads coloured by the half they started in (red -y, blue +y).")
+print("Cross-sections of the last frame seen along the axis, front layer on top, beads coloured by the half of the "
+      "cross-section they started in (blue: type red, the -u half; orange: type blue, the +u half).")
