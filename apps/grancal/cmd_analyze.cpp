@@ -32,7 +32,7 @@ namespace fs = std::filesystem;
 struct AnalyzeOptions {
   std::vector<std::string> paths;
   std::string center = "0,0,0", axis = "y", png, colour_by = "speed", case_file, series;
-  double radius = 0, depth = 0, rpm = 0, dt = 0, exclude_wall_fraction = 0.15;
+  double radius = 0, depth = 0, rpm = 0, dt = 0, exclude_wall_fraction = 0.15, from_time = 0;
   bool json = false;
 };
 
@@ -153,6 +153,7 @@ io::Snapshot feed(const AnalyzeOptions& o, analysis::FlowAnalyzer& analyzer) {
   }
   io::Snapshot last;
   auto add = [&](io::Snapshot s, const std::string& source) {
+    if (s.time < o.from_time) return;  // before the analysed window
     try {
       analyzer.add(s);
     } catch (const InputError&) {
@@ -259,6 +260,8 @@ void run_analyze(const AnalyzeOptions& o) {
   cfg.angle.exclude_wall_fraction = o.exclude_wall_fraction;
   analysis::FlowAnalyzer analyzer(geometry_from(o), cfg);
   const io::Snapshot last = feed(o, analyzer);
+  if (analyzer.samples().empty())
+    throw ParameterError("--from-time", fmt::format("no snapshot at or after t = {} s", o.from_time));
   const analysis::FlowSummary s = analyzer.summary();
   const std::string high_side = direction_name(analyzer.frame().horizontal() * s.high_side);
   if (!s.status.steady) log::warn("the flow did not become steady: statistics cover all {} samples", s.samples);
@@ -294,6 +297,9 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--colour-by", opts->colour_by, "image colours: speed or type")->check(CLI::IsMember({"speed", "type"}));
   cmd->add_flag("--json", opts->json, "print JSON instead of text");
   cmd->add_option("--series", opts->series, "write the measurement of every snapshot to this CSV file");
+  cmd->add_option("--from-time", opts->from_time,
+                  "analyse only the snapshots at or after this time in s (e.g. after the first avalanche)")
+      ->check(CLI::NonNegativeNumber);
   cmd->callback([opts] { run_analyze(*opts); });
 }
 

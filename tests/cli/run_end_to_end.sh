@@ -20,4 +20,25 @@ a, b = (json.load(open(p)) for p in sys.argv[1:3])
 assert a["particles"] == b["particles"], (a["particles"], b["particles"])
 assert abs(b["simulated_s"] - 0.02) < 1e-4, b["simulated_s"]
 PY
-echo "PASS: run wrote summary, series, VTK and snapshot"
+# analyze the run folder: one --series row per VTK frame; --from-time drops the earlier ones
+"$grancal" analyze "$work/out" --json --series "$work/angle.csv" >"$work/all.json" 2>"$work/alog" || {
+  cat "$work/alog"; echo "FAIL: analyze failed"; exit 1; }
+second=$(python3 -c "import csv,sys; print(list(csv.DictReader(open(sys.argv[1])))[1]['time_s'])" "$work/angle.csv")
+"$grancal" analyze "$work/out" --json --from-time "$second" >"$work/late.json" 2>>"$work/alog" || {
+  cat "$work/alog"; echo "FAIL: analyze --from-time failed"; exit 1; }
+python3 - "$work/out" "$work/angle.csv" "$work/all.json" "$work/late.json" <<'PY'
+import csv, glob, json, sys
+out, series, whole, late = sys.argv[1:5]
+frames = len(glob.glob(out + "/vtk/particles_*.vtp")) or len(glob.glob(out + "/vtk/*.vtp"))
+rows = list(csv.DictReader(open(series)))
+w, l = json.load(open(whole)), json.load(open(late))
+assert w["samples_total"] == len(rows), (w["samples_total"], len(rows))
+assert l["samples_total"] == len(rows) - 1, (l["samples_total"], len(rows))
+assert all(float(r["mean_speed_m_s"]) >= 0 for r in rows)
+assert "first_avalanche_s" in w and "mean_particle_speed_m_s" in w
+PY
+set +e
+"$grancal" analyze "$work/out" --from-time 99 >/dev/null 2>"$work/elog"; rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "from-time" "$work/elog" || { cat "$work/elog"; echo "FAIL: --from-time past the end gave rc $rc"; exit 1; }
+echo "PASS: run wrote summary, series, VTK and snapshot; analyze --series and --from-time"

@@ -58,7 +58,9 @@ def fmt(v, d=2):
     return "n/a" if v is None or (isinstance(v, float) and math.isnan(v)) else f"{v:.{d}f}"
 
 
-lig, gc = load("liggghts-analyze.json"), load("grancal-analyze.json")
+lig_all, gc_all = load("liggghts-analyze.json"), load("grancal-analyze.json")  # whole series
+lig, gc = load("liggghts-window.json"), load("grancal-window.json")  # the common window
+window = float(open(os.path.join(out, "window_from_s")).read())
 gc_summary = json.load(open(os.path.join(gc_dir, "summary.json")))
 
 # drum torque: LIGGGHTS -f_cad[5] (the bed's torque on the turning mesh, about +y through
@@ -70,18 +72,14 @@ lig_torque = [(r[0] * 1e-6, -r[ci]) for r in rows]
 gc_torque = [(float(r["time_s"]), float(r["drive_torque_nm"])) for r in csv.DictReader(open(os.path.join(gc_dir, "series.csv")))]
 
 
-def steady_from(j):
-    return j["steady_from_s"] if j["steady_from_s"] is not None else 0.0
-
-
 def mean_after(series, t0):
     v = [y for t, y in series if t >= t0]
     return sum(v) / len(v) if v else float("nan")
 
 
-lt, gt = mean_after(lig_torque, steady_from(lig)), mean_after(gc_torque, steady_from(gc))
+lt, gt = mean_after(lig_torque, window), mean_after(gc_torque, window)
 
-# angles: time averages over each run's steady part with their block-averaged standard errors
+# angles: time averages over the common window with their block-averaged standard errors
 la, ga = lig["angle_deg"], gc["angle_deg"]
 diff = ga["mean"] - la["mean"]
 uc = math.hypot(la["stderr"], ga["stderr"])
@@ -97,6 +95,17 @@ for n in (1, 2):
 # plots
 lig_series = os.path.join(out, "liggghts-series.csv")
 gc_series = os.path.join(out, "grancal-series.csv")
+lig_series_rows = [(float(r["time_s"]), float(r["angle_deg"])) for r in csv.DictReader(open(lig_series))]
+gc_series_rows = [(float(r["time_s"]), float(r["angle_deg"])) for r in csv.DictReader(open(gc_series))]
+
+
+def peak(rows, t):
+    """The angle of the sample at time t (the start of the first avalanche)."""
+    if t is None:
+        return "n/a"
+    return f"{min(rows, key=lambda r: abs(r[0] - t))[1]:.2f}"
+
+
 lig_tq = os.path.join(out, "liggghts-torque.dat")
 with open(lig_tq, "w") as f:
     for t, y in lig_torque:
@@ -109,6 +118,8 @@ set xlabel "time since the drum started (s)"
 set ylabel "angle of repose (deg)"
 set key bottom right
 set grid
+set arrow from {window},graph 0 to {window},graph 1 nohead dashtype 2
+set label "averaged from here" at {window},graph 0.05 offset 0.5,0
 plot "{lig_series}" skip 1 using 1:2 with linespoints pt 7 ps 0.4 title "LIGGGHTS 3.8", \\
      "{gc_series}" skip 1 using 1:2 with linespoints pt 5 ps 0.4 title "grancal"
 set output "{docs}/liggghts-drum-torque.png"
@@ -135,7 +146,11 @@ particles and none at the walls, mu 0.5, mu_r 1.0, e 0.16, dt 1e-6 s. LIGGGHTS f
 settles the bed (insert/pack, 0.08 s); **both codes rotate that same bed** (grancal
 `--from-bed post/dump.settled`, which starts without LIGGGHTS's contact histories) for
 {rot:g} s. Both angle series are measured by the same `grancal analyze` (LIGGGHTS from its
-dumps every 0.01 s, grancal from its VTK frames every 0.01 s). Wall times of the long runs:
+dumps every 0.01 s, grancal from its VTK frames every 0.01 s). Averages are taken over one
+common window, from t = {window:.2f} s (0.1 s after the later of the two first avalanches: before
+it the bed turns as a solid body and its angle only rises) to the end; within it `analyze`
+looks for a steady state (MSER) and uses all of the window when it finds none. The standard
+errors are block-averaged. Wall times of the long runs:
 LIGGGHTS {fill_lig/60:.1f} min to fill and settle, {wall_lig/60:.1f} min to rotate on {ranks} rank(s); grancal
 {gc_summary["wall_s"]/60:.1f} min to rotate on {gc_summary["threads"]} thread(s) ({gc_summary["particle_steps_per_s"]/1e6:.2f} M particle-steps/s).
 {notes}
@@ -145,10 +160,12 @@ LIGGGHTS {fill_lig/60:.1f} min to fill and settle, {wall_lig/60:.1f} min to rota
 | angle of repose (deg), mean +- standard error | {fmt(la["mean"])} +- {fmt(la["stderr"])} | {fmt(ga["mean"])} +- {fmt(ga["stderr"])} | {diff:+.2f} = {ratio:.1f} combined standard errors ({uc:.2f} deg) |
 | angle std over the averaged part (deg) | {fmt(la["std"])} | {fmt(ga["std"])} | |
 | samples averaged / steady from (s) | {la["samples"]} / {fmt(lig["steady_from_s"], 2)} | {ga["samples"]} / {fmt(gc["steady_from_s"], 2)} | |
+| whole series, all samples (deg) | {fmt(lig_all["angle_deg"]["mean"])} +- {fmt(lig_all["angle_deg"]["stderr"])} | {fmt(gc_all["angle_deg"]["mean"])} +- {fmt(gc_all["angle_deg"]["stderr"])} | includes the rise |
 | upper / lower angle (deg) | {fmt(la["upper"])} / {fmt(la["lower"])} | {fmt(ga["upper"])} / {fmt(ga["lower"])} | |
-| first avalanche (s after start) | {fmt(lig["first_avalanche_s"], 2)} | {fmt(gc["first_avalanche_s"], 2)} | |
-| mean particle speed (m/s), steady part | {fmt(lig["mean_particle_speed_m_s"], 4)} | {fmt(gc["mean_particle_speed_m_s"], 4)} | {100 * (gc["mean_particle_speed_m_s"] / lig["mean_particle_speed_m_s"] - 1):+.1f} % |
-| drive torque (mN m), steady part | {1e3 * lt:.3f} | {1e3 * gt:.3f} | {100 * (gt / lt - 1):+.1f} % |
+| first avalanche (s after start) | {fmt(lig_all["first_avalanche_s"], 2)} | {fmt(gc_all["first_avalanche_s"], 2)} | |
+| angle at the first avalanche (deg) | {peak(lig_series_rows, lig_all["first_avalanche_s"])} | {peak(gc_series_rows, gc_all["first_avalanche_s"])} | |
+| mean particle speed (m/s), window | {fmt(lig["mean_particle_speed_m_s"], 4)} | {fmt(gc["mean_particle_speed_m_s"], 4)} | {100 * (gc["mean_particle_speed_m_s"] / lig["mean_particle_speed_m_s"] - 1):+.1f} % |
+| drive torque (mN m), window | {1e3 * lt:.3f} | {1e3 * gt:.3f} | {100 * (gt / lt - 1):+.1f} % |
 | regime | {lig["regime"]} | {gc["regime"]} | |
 
 The angles agree within their combined standard uncertainty if the difference is at most 1

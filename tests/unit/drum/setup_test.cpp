@@ -82,6 +82,37 @@ TEST(DrumSetup, DrumQuantities) {
   EXPECT_EQ(s.rotating_walls.size(), 3u);
 }
 
+// Every turning wall moves as the drum does, v = (omega axis) x (p - centre): the front end
+// wall faces -axis and spins about its own normal, so its rate must be -omega. (It was
+// +omega until the LIGGGHTS side-by-side, whose static plate is at -L/2, showed the bed
+// slipping.) The drive torque is the bed's torque about the drum axis, with the sign the
+// drive must supply, whichever way a wall faces.
+TEST(DrumSetup, EndWallsTurnWithTheDrumAndTheDriveTorqueIsAboutItsAxis) {
+  const DrumSetup s = small_setup();  // both end walls turn (the default)
+  const Model m = rotating_model(s);
+  const double t = 10.0;              // after any ramp
+  const Vec3 drum_omega = s.axis * s.omega;
+  const Vec3 across = std::abs(s.axis.x) < 0.9 ? cross(s.axis, Vec3{1, 0, 0}) : cross(s.axis, Vec3{0, 0, 1});
+  ASSERT_EQ(m.planes.size(), 2u);
+  for (const PlaneWall& w : m.planes) {
+    const Vec3 p = w.point + across * 0.005;  // a point on the end wall
+    const Vec3 wall_v = cross(w.normal * w.spin.omega_at(t), p - w.point);
+    const Vec3 drum_v = cross(drum_omega, p - s.center);
+    EXPECT_NEAR(norm(wall_v - drum_v), 0.0, 1e-12 * norm(drum_v));
+    EXPECT_GT(norm(drum_v), 0.0);
+  }
+  ASSERT_EQ(m.cylinders.size(), 1u);
+  EXPECT_NEAR(norm(m.cylinders[0].axis * m.cylinders[0].spin.omega_at(t) - drum_omega), 0.0, 1e-12);
+
+  // the bed pulls each of the 3 turning walls back with 1 N m about the axis: drive 3 N m
+  std::vector<WallLoad> loads(static_cast<std::size_t>(m.wall_count()));
+  for (WallLoad& l : loads) l.torque = s.axis * -1.0;
+  EXPECT_NEAR(drive_torque(s, loads), 3.0, 1e-12);
+  // a static front wall carries no drive torque
+  const DrumSetup static_front = small_setup({"drum.front_wall_rotates=false"});
+  EXPECT_NEAR(drive_torque(static_front, loads), 2.0, 1e-12);
+}
+
 TEST(DrumSetup, SetOverridesReachTheEngineModel) {
   const DrumSetup s = small_setup({"rotation.speed_rpm=20", "materials.pair.particle.particle.mu=0.7",
                                    "materials.pair.wall.particle.restitution=0.6"});
