@@ -79,10 +79,25 @@ def mean_after(series, t0):
 
 lt, gt = mean_after(lig_torque, window), mean_after(gc_torque, window)
 
-# angles: time averages over the common window with their block-averaged standard errors
+# angles: means over every sample of the common window, standard errors from 5 batch means
+# (the same rule for both; `analyze` itself would average only the part it finds steady,
+# which can differ between the runs, so its figures are shown separately)
 la, ga = lig["angle_deg"], gc["angle_deg"]
-diff = ga["mean"] - la["mean"]
-uc = math.hypot(la["stderr"], ga["stderr"])
+BATCHES = 5
+
+
+def window_stats(series_csv):
+    x = [float(r["angle_deg"]) for r in csv.DictReader(open(series_csv)) if float(r["time_s"]) >= window - 1e-9]
+    b = len(x) // BATCHES
+    means = [sum(x[k * b:(k + 1) * b]) / b for k in range(BATCHES)]
+    m = sum(means) / BATCHES
+    se = math.sqrt(sum((v - m) ** 2 for v in means) / (BATCHES - 1) / BATCHES)
+    return sum(x) / len(x), se, len(x)
+
+
+lw, gw = window_stats(os.path.join(out, "liggghts-series.csv")), window_stats(os.path.join(out, "grancal-series.csv"))
+diff = gw[0] - lw[0]
+uc = math.hypot(lw[1], gw[1])
 ratio = abs(diff) / uc if uc > 0 else float("inf")
 
 # speed
@@ -109,7 +124,7 @@ def peak(rows, t):
 lig_tq = os.path.join(out, "liggghts-torque.dat")
 with open(lig_tq, "w") as f:
     for t, y in lig_torque:
-        f.write(f"{t} {y}\n")
+        f.write(f"{t},{y}\n")
 plot = f"""
 set terminal pngcairo size 900,420 font ",10"
 set datafile separator ","
@@ -125,7 +140,7 @@ plot "{lig_series}" skip 1 using 1:2 with linespoints pt 7 ps 0.4 title "LIGGGHT
 set output "{docs}/liggghts-drum-torque.png"
 set ylabel "drive torque (N m)"
 plot "{gc_dir}/series.csv" skip 1 using 1:5 with lines title "grancal", \\
-     "{lig_tq}" using 1:2 with lines datafile separator " " title "LIGGGHTS 3.8 (-f_cad[5])"
+     "{lig_tq}" using 1:2 with lines title "LIGGGHTS 3.8 (-f_cad[5])"
 """
 subprocess.run(["gnuplot"], input=plot, text=True, check=True)
 
@@ -149,19 +164,18 @@ settles the bed (insert/pack, 0.08 s); **both codes rotate that same bed** (gran
 dumps every 0.01 s, grancal from its VTK frames every 0.01 s). Averages are taken over one
 common window, from t = {window:.2f} s (0.1 s after the later of the two first avalanches: before
 it the bed turns as a solid body and its angle only rises) to the end; within it `analyze`
-looks for a steady state (MSER) and uses all of the window when it finds none. The standard
-errors are block-averaged. Wall times of the long runs:
+looks for a steady state (MSER) and uses all of the window when it finds none, so the headline
+comparison below averages every sample of the window for both codes. Wall times of the long runs:
 LIGGGHTS {fill_lig/60:.1f} min to fill and settle, {wall_lig/60:.1f} min to rotate on {ranks} rank(s); grancal
 {gc_summary["wall_s"]/60:.1f} min to rotate on {gc_summary["threads"]} thread(s) ({gc_summary["particle_steps_per_s"]/1e6:.2f} M particle-steps/s).
 {notes}
 
 | quantity | LIGGGHTS 3.8 | grancal | difference |
 |---|---|---|---|
-| angle of repose (deg), mean +- standard error | {fmt(la["mean"])} +- {fmt(la["stderr"])} | {fmt(ga["mean"])} +- {fmt(ga["stderr"])} | {diff:+.2f} = {ratio:.1f} combined standard errors ({uc:.2f} deg) |
-| angle std over the averaged part (deg) | {fmt(la["std"])} | {fmt(ga["std"])} | |
-| samples averaged / steady from (s) | {la["samples"]} / {fmt(lig["steady_from_s"], 2)} | {ga["samples"]} / {fmt(gc["steady_from_s"], 2)} | |
+| **angle of repose (deg)**, all {lw[2]} / {gw[2]} samples from t = {window:.2f} s, mean +- s.e. ({BATCHES} batch means) | **{lw[0]:.2f} +- {lw[1]:.2f}** | **{gw[0]:.2f} +- {gw[1]:.2f}** | {diff:+.2f} = {ratio:.2f} combined s.e. ({uc:.2f} deg) |
+| angle as `analyze --from-time {window:.2f}` averages it (its steady part, block s.e.) | {fmt(la["mean"])} +- {fmt(la["stderr"])} ({la["samples"]} samples, {"steady from " + fmt(lig["steady_from_s"], 2) + " s" if lig["steady_from_s"] is not None else "no steady part found"}) | {fmt(ga["mean"])} +- {fmt(ga["stderr"])} ({ga["samples"]} samples, {"steady from " + fmt(gc["steady_from_s"], 2) + " s" if gc["steady_from_s"] is not None else "no steady part found"}) | |
 | whole series, all samples (deg) | {fmt(lig_all["angle_deg"]["mean"])} +- {fmt(lig_all["angle_deg"]["stderr"])} | {fmt(gc_all["angle_deg"]["mean"])} +- {fmt(gc_all["angle_deg"]["stderr"])} | includes the rise |
-| upper / lower angle (deg) | {fmt(la["upper"])} / {fmt(la["lower"])} | {fmt(ga["upper"])} / {fmt(ga["lower"])} | |
+| upper / lower angle (deg), analyze's steady part | {fmt(la["upper"])} / {fmt(la["lower"])} | {fmt(ga["upper"])} / {fmt(ga["lower"])} | |
 | first avalanche (s after start) | {fmt(lig_all["first_avalanche_s"], 2)} | {fmt(gc_all["first_avalanche_s"], 2)} | |
 | angle at the first avalanche (deg) | {peak(lig_series_rows, lig_all["first_avalanche_s"])} | {peak(gc_series_rows, gc_all["first_avalanche_s"])} | |
 | mean particle speed (m/s), window | {fmt(lig["mean_particle_speed_m_s"], 4)} | {fmt(gc["mean_particle_speed_m_s"], 4)} | {100 * (gc["mean_particle_speed_m_s"] / lig["mean_particle_speed_m_s"] - 1):+.1f} % |
@@ -169,7 +183,8 @@ LIGGGHTS {fill_lig/60:.1f} min to fill and settle, {wall_lig/60:.1f} min to rota
 | regime | {lig["regime"]} | {gc["regime"]} | |
 
 The angles agree within their combined standard uncertainty if the difference is at most 1
-combined standard error (about 68 % coverage), within its 95 % interval at 2.
+combined standard error (about 68 % coverage), within its 95 % interval at 2. The block
+standard errors are rough: the window holds about two avalanche cycles.
 
 ![angle series](validation/liggghts-drum-angle.png)
 ![drive torque](validation/liggghts-drum-torque.png)
@@ -177,8 +192,9 @@ combined standard error (about 68 % coverage), within its 95 % interval at 2.
 Last frames: ![LIGGGHTS](validation/liggghts-drum-liggghts.png) ![grancal](validation/liggghts-drum-grancal.png)
 
 Speed, 0.02 s of rotation from the settled bed (20,000 steps of 12,000 spheres), measured one
-after the other in the same script run; LIGGGHTS with a 0.5 mm skin (same physics as the
-thesis's 2 mm, 3.3x faster), grancal with its case's 0.1 mm skin, particle-steps per second:
+after the other in the same script run on the otherwise idle machine; both with a 0.1 mm skin
+(for LIGGGHTS the fastest of 0.1, 0.2 and 0.5 mm here, docs/PERFORMANCE.md); LIGGGHTS's rate
+from its "Loop time", grancal's over its rotation phase (summary.json); particle-steps per second:
 
 | cores | LIGGGHTS 3.8 (MPI ranks) | grancal (OpenMP threads) | grancal / LIGGGHTS |
 |---|---|---|---|""")
