@@ -153,7 +153,7 @@ io::Snapshot feed(const AnalyzeOptions& o, analysis::FlowAnalyzer& analyzer) {
   }
   io::Snapshot last;
   auto add = [&](io::Snapshot s, const std::string& source) {
-    if (s.time < o.from_time) return;  // before the analysed window
+    if (s.time < o.from_time - 1e-9) return;  // before the analysed window (1 ns: step * dt round-off)
     try {
       analyzer.add(s);
     } catch (const InputError&) {

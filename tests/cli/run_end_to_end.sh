@@ -23,7 +23,8 @@ PY
 # analyze the run folder: one --series row per VTK frame; --from-time drops the earlier ones
 "$grancal" analyze "$work/out" --json --series "$work/angle.csv" >"$work/all.json" 2>"$work/alog" || {
   cat "$work/alog"; echo "FAIL: analyze failed"; exit 1; }
-second=$(python3 -c "import csv,sys; print(list(csv.DictReader(open(sys.argv[1])))[1]['time_s'])" "$work/angle.csv")
+# halfway between the first two frames
+second=$(python3 -c "import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); print((float(r[0]['time_s'])+float(r[1]['time_s']))/2)" "$work/angle.csv")
 "$grancal" analyze "$work/out" --json --from-time "$second" >"$work/late.json" 2>>"$work/alog" || {
   cat "$work/alog"; echo "FAIL: analyze --from-time failed"; exit 1; }
 python3 - "$work/out" "$work/angle.csv" "$work/all.json" "$work/late.json" <<'PY'
