@@ -27,10 +27,9 @@ PY
 second=$(python3 -c "import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); print((float(r[0]['time_s'])+float(r[1]['time_s']))/2)" "$work/angle.csv")
 "$grancal" analyze "$work/out" --json --from-time "$second" >"$work/late.json" 2>>"$work/alog" || {
   cat "$work/alog"; echo "FAIL: analyze --from-time failed"; exit 1; }
-python3 - "$work/out" "$work/angle.csv" "$work/all.json" "$work/late.json" <<'PY'
-import csv, glob, json, sys
-out, series, whole, late = sys.argv[1:5]
-frames = len(glob.glob(out + "/vtk/particles_*.vtp")) or len(glob.glob(out + "/vtk/*.vtp"))
+python3 - "$work/angle.csv" "$work/all.json" "$work/late.json" <<'PY'
+import csv, json, sys
+series, whole, late = sys.argv[1:4]
 rows = list(csv.DictReader(open(series)))
 w, l = json.load(open(whole)), json.load(open(late))
 assert w["samples_total"] == len(rows), (w["samples_total"], len(rows))

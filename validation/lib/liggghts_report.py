@@ -8,7 +8,6 @@ the LIGGGHTS thermo log (drum torque f_cad[5]) and the grancal series.csv (drive
 the speed runs under OUT/speed, and plots the angle and torque series with gnuplot.
 """
 import csv
-import glob
 import json
 import math
 import os
@@ -50,8 +49,8 @@ def loop_rate(log):
         r = re.match(r"Loop time of ([\d.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", line)
         if r:
             m = r
-    t, procs, steps, atoms = float(m[1]), int(m[2]), int(m[3]), int(m[4])
-    return atoms * steps / t, t
+    t, steps, atoms = float(m[1]), int(m[3]), int(m[4])
+    return atoms * steps / t
 
 
 def fmt(v, d=2):
@@ -103,7 +102,7 @@ ratio = abs(diff) / uc if uc > 0 else float("inf")
 # speed
 speed = []
 for n in (1, 2):
-    lr, lt_s = loop_rate(os.path.join(out, "speed", f"liggghts-{n}.log"))
+    lr = loop_rate(os.path.join(out, "speed", f"liggghts-{n}.log"))
     s = json.load(open(os.path.join(out, "speed", f"grancal-{n}", "summary.json")))
     speed.append((n, lr, s["particle_steps_per_s"]))
 

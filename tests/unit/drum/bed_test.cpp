@@ -65,29 +65,31 @@ TEST(DrumBed, LastStepOfALiggghtsDumpIsTheBed) {
   }
 }
 
+// The message read_bed refuses the dump of `atoms` with ("" if it accepts it).
+std::string refusal(const DrumSetup& s, const std::filesystem::path& path, const std::vector<DumpAtom>& atoms) {
+  write_dump(path, {atoms});
+  State state;
+  try {
+    read_bed(path, s, state);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(DrumBed, DumpWithAnUnknownTypeOrAnAtomOutsideTheDrumIsRefused) {
   const DrumSetup s = small_setup();
   TempDir dir("dumpbad");
-  State state;
   std::vector<DumpAtom> two_types = bed_atoms;
   two_types[1].type = 2;  // the case has one particle type
-  write_dump(dir.path() / "types", {two_types});
-  try {
-    read_bed(dir.path() / "types", s, state);
-    ADD_FAILURE() << "type 2 accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("atom 3 has LIGGGHTS type 2"), std::string::npos) << e.what();
-  }
+  const std::string type_error = refusal(s, dir.path() / "types", two_types);
+  EXPECT_NE(type_error.find("atom 3 has LIGGGHTS type 2"), std::string::npos) << type_error;
+
   std::vector<DumpAtom> outside = bed_atoms;
   outside[2].x = {0.0, 0.0, -0.0125};  // beyond the 12 mm radius
-  write_dump(dir.path() / "outside", {outside});
-  try {
-    read_bed(dir.path() / "outside", s, state);
-    ADD_FAILURE() << "an atom outside the drum accepted";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("atom 12"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("outside the case's drum"), std::string::npos) << e.what();
-  }
+  const std::string outside_error = refusal(s, dir.path() / "outside", outside);
+  EXPECT_NE(outside_error.find("atom 12"), std::string::npos) << outside_error;
+  EXPECT_NE(outside_error.find("outside the case's drum"), std::string::npos) << outside_error;
 }
 
 }  // namespace
