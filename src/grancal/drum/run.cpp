@@ -21,6 +21,7 @@
 #include "grancal/core/error.hpp"
 #include "grancal/core/log.hpp"
 #include "grancal/drum/bed.hpp"
+#include "grancal/drum/facet_warning.hpp"
 #include "grancal/drum/fill.hpp"
 #include "grancal/drum/outputs.hpp"
 #include "grancal/sim/checkpoint.hpp"
@@ -180,6 +181,7 @@ class DrumRun {
     }
     progress_.end_line();
     c_.total_wall_s += seconds_since(session_start);
+    if (const auto w = wall_warning()) log::warn("{}", *w);
     result.summary = outputs_.write_summary(summary_json());
     outputs_.write_final_snapshot(snapshot_of(state_), flow_);
     std::filesystem::remove(opt_.out_dir / "checkpoint.bin");
@@ -365,9 +367,18 @@ class DrumRun {
     return j;
   }
 
+  // The rotation's warnings about the walls (drum/facet_warning.hpp).
+  std::optional<std::string> wall_warning() const {
+    if (flow_.samples().empty()) return std::nullopt;
+    return facet_grip_warning(setup_, flow_.summary().features.snapshot.wall_slip);
+  }
+
   nlohmann::json summary_json() const {
     nlohmann::json j = base_summary();
     j["early_stopped"] = c_.early_stopped;
+    j["wall_facet_deg"] = std::isfinite(setup_.wall_facet_deg) ? nlohmann::json(setup_.wall_facet_deg) : nlohmann::json(nullptr);
+    j["warnings"] = nlohmann::json::array();
+    if (const auto w = wall_warning()) j["warnings"].push_back(*w);
     j["mean_drive_torque_nm"] = outputs_.mean_torque(flow_.steady() ? flow_.summary().status.steady_from_time : 0.0);
     if (flow_.samples().empty()) {
       j["angle_deg"] = nullptr;

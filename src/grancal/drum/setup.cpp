@@ -10,6 +10,7 @@
 #include "grancal/core/log.hpp"
 #include "grancal/drum/fill.hpp"
 #include "grancal/mesh/drum_mesh.hpp"
+#include "grancal/mesh/facet_kinks.hpp"
 #include "grancal/mesh/mesh_query.hpp"
 #include "grancal/mesh/motion.hpp"
 #include "grancal/mesh/stl.hpp"
@@ -178,7 +179,11 @@ void add_mesh_walls(const spec::CaseSpec& c, DrumSetup& s) {
     w.query = std::make_shared<const mesh::MeshQuery>(tri, 2.0 * r_max);
     w.motion = std::make_shared<const mesh::MeshMotion>(
         m.rotates_with_drum ? mesh::rotation_rpm(s.center, s.axis, c.rotation.speed_rpm, s.ramp_time) : mesh::static_motion());
-    if (m.rotates_with_drum) s.rotating_walls.push_back(static_cast<int>(s.scene.meshes.size()));
+    if (m.rotates_with_drum) {
+      s.rotating_walls.push_back(static_cast<int>(s.scene.meshes.size()));
+      const double kink = mesh::side_facet_kinks(tri, s.axis).median_deg;
+      if (std::isfinite(kink) && (std::isnan(s.wall_facet_deg) || kink > s.wall_facet_deg)) s.wall_facet_deg = kink;
+    }
     s.wall_names.push_back(m.name);
     s.scene.meshes.push_back(std::move(w));
   }

@@ -3,6 +3,7 @@
 // (spec::CaseSpec): materials and pairs, the drum's walls (analytic cylinder and end walls,
 // or STL meshes), the particle size classes, the particle count from the fill target, the
 // timestep, and the checks that refuse a bad case before any simulation work.
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -44,6 +45,10 @@ struct DrumSetup {
   std::vector<int> rotating_walls; // wall-load indices of the walls that turn with the drum
   std::vector<std::string> wall_names;  // per wall-load index
   std::vector<mesh::TriangleMesh> display_meshes;  // the walls at t = 0, for VTK output
+  // Mesh walls: the largest of the turning meshes' median kinks between neighbouring side
+  // facets (360/N deg for an N-gon drum, mesh/facet_kinks.hpp); NaN for analytic walls or a
+  // side without kinks.
+  double wall_facet_deg = NAN;
 };
 
 // Throws grancal::InputError (file:line of the offending key) or ParameterError.

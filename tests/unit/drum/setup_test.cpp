@@ -180,6 +180,8 @@ TEST(DrumSetup, MeshDrumBuildsMeshWalls) {
   EXPECT_TRUE(s.scene.cylinders.empty());
   ASSERT_EQ(s.scene.meshes.size(), 1u);
   EXPECT_EQ(s.rotating_walls, std::vector<int>{0});
+  EXPECT_NEAR(s.wall_facet_deg, 360.0 / mesh::default_drum_segments(), 1e-4);  // 72 segments: 5 deg (float32 STL)
+  EXPECT_TRUE(std::isnan(small_setup().wall_facet_deg));                          // analytic walls
 }
 
 // A drum written in millimetres but read as metres (scale 1000) cannot touch the bed.
