@@ -5,6 +5,9 @@ set -euo pipefail
 VAL_REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 VAL_OUT="${GRANCAL_VALIDATION_OUT:-$VAL_REPO/validation/out}"
 VAL_DOCS="$VAL_REPO/docs/validation"
+# The project's shared reference folder (../shared beside the repository; GRANCAL_SHARED for
+# a checkout elsewhere, e.g. a worktree): the LIGGGHTS sugar-drum case and its make_meshes.py.
+VAL_SHARED="${GRANCAL_SHARED:-$VAL_REPO/../shared}"
 mkdir -p "$VAL_OUT" "$VAL_DOCS"
 
 # Debian packages beyond grancal's own: LIGGGHTS for the side-by-side, gnuplot for plots.
@@ -44,4 +47,18 @@ val_time() {
 # val_section NAME FILE: puts FILE between the NAME markers of docs/VALIDATION.md.
 val_section() {
   python3 "$VAL_REPO/validation/lib/report.py" section "$VAL_REPO/docs/VALIDATION.md" "$1" "$2"
+}
+
+# val_sugar_case DIR [NSEG]: the sugar drum's LIGGGHTS meshes (make_meshes.py of the
+# reference case, NSEG segments around, 72 by default: Drum.stl and Glass.stl) in DIR/meshes,
+# and next to them a copy of validation/cases/sugar-drum-liggghts.toml, whose mesh paths are
+# relative to its folder; prints the copy's path.
+val_sugar_case() {
+  local dir="$1" nseg="${2:-72}"
+  local make="$VAL_SHARED/liggghts-sugar-drum/make_meshes.py"
+  [ -f "$make" ] || { echo "validation: $make not found (set GRANCAL_SHARED to the shared folder)" >&2; exit 2; }
+  mkdir -p "$dir/meshes"
+  python3 "$make" --nseg "$nseg" --outdir "$dir/meshes" >/dev/null
+  cp "$VAL_REPO/validation/cases/sugar-drum-liggghts.toml" "$dir/"
+  echo "$dir/sugar-drum-liggghts.toml"
 }

@@ -14,7 +14,7 @@ import os
 import subprocess
 import sys
 
-from runs import fmt, loop_rate, mean_after, read_thermo, window_stats as batch_window
+from runs import fmt, loop_rate, mean_after, read_thermo, walls_of, window_stats as batch_window
 
 out, rot, machine = sys.argv[1], float(sys.argv[2]), sys.argv[3]
 docs = os.path.join(os.path.dirname(__file__), "..", "..", "docs", "validation")
@@ -114,7 +114,9 @@ grancal run at commit {open(gc_dir + ".commit").read().strip()}; machine: {machi
 Case: `validation/liggghts/in.sugar_drum` (the shared deck, plus torque output) and its mirror
 `validation/cases/sugar-drum-liggghts.toml`: 12,000 spheres of 0.53 mm, 48 mm x 25 mm drum at
 30 rpm, static front plate, Hertz-Mindlin with history, EPSD2 rolling friction between
-particles and none at the walls, mu 0.5, mu_r 1.0, e 0.16, dt 1e-6 s. LIGGGHTS fills and
+particles and none at the walls, mu 0.5, mu_r 1.0, e 0.16, dt 1e-6 s. Walls: LIGGGHTS on
+make_meshes.py's Drum.stl (72 segments, turning) and Glass.stl (static), grancal on
+{walls_of(gc_dir)}. LIGGGHTS fills and
 settles the bed (insert/pack, 0.08 s); **both codes rotate that same bed** (grancal
 `--from-bed post/dump.settled`, which starts without LIGGGHTS's contact histories) for
 {rot:g} s. Both angle series are measured by the same `grancal analyze` (LIGGGHTS from its

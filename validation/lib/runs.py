@@ -66,3 +66,21 @@ def mean_after(series, t0):
     """Mean of y over the (t, y) pairs with t >= t0 (1 ns tolerance); NaN if none."""
     v = [y for t, y in series if t >= t0 - 1e-9]
     return sum(v) / len(v) if v else float("nan")
+
+
+def walls_of(run_dir):
+    """How the drum walls of a grancal run were represented, from the case.toml the run
+    wrote and its summary.json: "the analytic (smooth) cylinder and end discs" or the mesh
+    files, turning or static, with the side's facet angle (summary.json's wall_facet_deg)."""
+    import json
+    import os
+    import tomllib
+    with open(os.path.join(run_dir, "case.toml"), "rb") as f:
+        drum = tomllib.load(f)["drum"]
+    if drum.get("walls", "analytic") == "analytic":
+        return "the analytic (smooth) cylinder and end discs"
+    meshes = ", ".join(f"{os.path.basename(m['file'])} ({'turning' if m['rotates_with_drum'] else 'static'})"
+                       for m in drum.get("mesh", []))
+    facet = json.load(open(os.path.join(run_dir, "summary.json"))).get("wall_facet_deg")
+    side = f"; side facets meet at {facet:.3g} deg, {360 / facet:.0f} segments" if facet else ""
+    return f"meshes {meshes}{side}"

@@ -14,7 +14,7 @@ import math
 import os
 import sys
 
-from runs import angle_at, angle_rows, window_stats
+from runs import angle_at, angle_rows, walls_of, window_stats
 
 out, duration, wall, machine, commit = sys.argv[1:6]
 mus, murs = ["0.25", "0.5", "0.75"], ["0.25", "1.0"]
@@ -49,7 +49,7 @@ print(f"""## Sensitivity of the sugar drum's angle to friction
 
 `validation/sensitivity --case {os.path.relpath(case, repo)} --bed {os.path.relpath(bed, repo)} --duration {duration}`,
 commit {commit}; machine: {machine}; {int(wall) / 60:.1f} min in all. 30 rpm, {duration} s of
-rotation per run, six runs from one settled bed; the particle-wall sliding friction follows
+rotation per run, six runs from one settled bed, walls: {walls_of(os.path.join(out, "mu0.5_mur1.0"))}; the particle-wall sliding friction follows
 the particle-particle one, the walls keep no rolling friction. Angle in degrees: the mean of
 every sample from the run's first avalanche + {SKIP_S} s to its end (before it the bed turns as a
 solid body and its angle only rises), +- the standard error of {BATCHES} batch means; then the
