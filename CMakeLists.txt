@@ -24,6 +24,7 @@ find_package(NLopt REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
 find_package(SQLite3 REQUIRED)
 find_package(PNG REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 
 # Compile options shared by every grancal target.

@@ -6,7 +6,8 @@ GRANCAL_PACKAGES=(
   g++ cmake make pkg-config
   libfmt-dev nlohmann-json3-dev libtomlplusplus-dev libcli11-dev
   libeigen3-dev libnlopt-cxx-dev libopenmpi-dev openmpi-bin
-  libsqlite3-dev sqlite3 libpng-dev libgtest-dev libgmock-dev libbenchmark-dev
+  libsqlite3-dev sqlite3 libpng-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev
+  python3-vtk9
   ${GRANCAL_EXTRA_PACKAGES:-}
 )
 missing=()

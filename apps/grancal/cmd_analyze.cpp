@@ -1,5 +1,7 @@
 // `grancal analyze PATH...`: measures the rotating drum's flow (angle, regime, features)
-// from a grancal run folder, a .pvd or .vtp, or LIGGGHTS `dump custom` files.
+// from a grancal run folder, a .pvd or .vtp, or LIGGGHTS `dump custom` files. A run folder
+// is measured from its own angle series (angle.csv, every snapshot the run measured), so
+// analyze and the run's summary.json agree; --frames measures its VTK frames instead.
 // The drum comes from --case CASE.toml, from the case.toml of a run folder, or from
 // --center, --axis, --radius and --depth.
 #include <CLI/CLI.hpp>
@@ -9,6 +11,7 @@
 #include <filesystem>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "grancal/spec/case.hpp"
 #include <string>
@@ -16,6 +19,8 @@
 
 #include "commands.hpp"
 #include "grancal/analysis/flow_analyzer.hpp"
+#include "grancal/analysis/flow_output.hpp"
+#include "grancal/core/constants.hpp"
 #include "grancal/analysis/image.hpp"
 #include "grancal/core/atomic_file.hpp"
 #include "grancal/core/error.hpp"
@@ -33,6 +38,7 @@ struct AnalyzeOptions {
   std::vector<std::string> paths;
   std::string center = "0,0,0", axis = "y", png, colour_by = "speed", case_file, series;
   double radius = 0, depth = 0, rpm = 0, dt = 0, exclude_wall_fraction = 0.15, from_time = 0;
+  bool from_time_given = false, frames = false;
   bool json = false;
 };
 
@@ -96,6 +102,13 @@ fs::path pvd_in_folder(const fs::path& dir) {
   for (const auto& e : fs::directory_iterator(dir)) {
     if (e.is_regular_file() && e.path().extension() == ".pvd") found.push_back(e.path());
   }
+  if (found.empty()) {
+    throw Error(fmt::format("run folder '{}' holds neither an angle series (angle.csv) nor VTK frames (a .pvd collection): "
+                            "a run writes angle.csv when output.angle_interval_s > 0 and vtk/ with run.pvd when "
+                            "output.vtk_interval_s > 0 (a --settle-only run writes neither; run the rotation from its bed "
+                            "with --from-bed)",
+                            dir.string()));
+  }
   if (found.size() != 1) {
     throw Error(fmt::format("run folder '{}' must hold exactly one .pvd collection, it holds {}", dir.string(), found.size()));
   }
@@ -145,15 +158,60 @@ analysis::DrumGeometry geometry_from(const AnalyzeOptions& o) {
   return g;
 }
 
-// Feeds every snapshot of the inputs to the analyzer; returns the last one (for the image).
-io::Snapshot feed(const AnalyzeOptions& o, analysis::FlowAnalyzer& analyzer) {
+// What the measurement was made from, and the time range of the whole input.
+struct Source {
+  std::string kind;  // "angle series" or "snapshots"
+  std::string path;
+  std::size_t count = 0;  // samples or snapshots in the input, before --from-time
+  double t_first = NAN, t_last = NAN;
+  std::optional<io::Snapshot> last;  // the last snapshot used (for --png)
+  void saw(double t) {
+    ++count;
+    t_first = std::isnan(t_first) ? t : std::min(t_first, t);
+    t_last = std::isnan(t_last) ? t : std::max(t_last, t);
+  }
+  std::string describe() const {
+    return fmt::format("{} {} ({} {} from t = {:.4g} to {:.4g} s)", kind, path, count, kind == "angle series" ? "samples" : "snapshots",
+                       t_first, t_last);
+  }
+};
+
+bool before_window(const AnalyzeOptions& o, double t) { return o.from_time_given && t < o.from_time - 1e-9; }
+
+// The last VTK frame of a run folder, when it has one (for --png from an angle series).
+std::optional<io::Snapshot> last_frame(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.is_regular_file() && e.path().extension() == ".pvd") {
+      const auto files = particle_files(e.path());
+      if (!files.empty()) return io::read_snapshot_vtp(files.back());
+    }
+  }
+  return std::nullopt;
+}
+
+// Feeds every snapshot of the inputs to the analyzer (or the run folder's angle series).
+Source feed(const AnalyzeOptions& o, analysis::FlowAnalyzer& analyzer) {
   std::vector<fs::path> inputs;
   for (const auto& a : o.paths) {
     for (auto& p : expand(a)) inputs.push_back(p);
   }
-  io::Snapshot last;
+  Source src;
+  src.kind = "snapshots";
+  if (inputs.size() == 1 && fs::is_directory(inputs[0]) && !o.frames && fs::exists(inputs[0] / "angle.csv")) {
+    src.kind = "angle series";
+    src.path = (inputs[0] / "angle.csv").string();
+    std::vector<analysis::FlowSample> kept;
+    for (const auto& sample : analysis::read_flow_series(src.path)) {
+      src.saw(sample.time);
+      if (!before_window(o, sample.time)) kept.push_back(sample);
+    }
+    analyzer.restore(kept);
+    if (!o.png.empty()) src.last = last_frame(inputs[0]);
+    return src;
+  }
   auto add = [&](io::Snapshot s, const std::string& source) {
-    if (s.time < o.from_time - 1e-9) return;  // before the analysed window (1 ns: step * dt round-off)
+    src.saw(s.time);
+    if (before_window(o, s.time)) return;  // before the analysed window (1 ns: step * dt round-off)
     try {
       analyzer.add(s);
     } catch (const InputError&) {
@@ -161,97 +219,34 @@ io::Snapshot feed(const AnalyzeOptions& o, analysis::FlowAnalyzer& analyzer) {
     } catch (const Error& e) {
       throw Error(source + ": " + e.what());
     }
-    last = std::move(s);
+    src.last = std::move(s);
   };
   if (inputs.size() == 1 && (fs::is_directory(inputs[0]) || inputs[0].extension() == ".pvd")) {
     const fs::path pvd = fs::is_directory(inputs[0]) ? pvd_in_folder(inputs[0]) : inputs[0];
+    src.path = pvd.string();
     for (const auto& f : particle_files(pvd)) add(io::read_snapshot_vtp(f), f.string());
-    return last;
+    return src;
   }
+  src.path = inputs.size() == 1 ? inputs[0].string() : fmt::format("{} files", inputs.size());
   const bool all_vtp = std::all_of(inputs.begin(), inputs.end(), [](const fs::path& p) { return p.extension() == ".vtp"; });
   if (all_vtp) {
     std::vector<io::Snapshot> snaps;
     for (const auto& f : inputs) snaps.push_back(io::read_snapshot_vtp(f));
     std::stable_sort(snaps.begin(), snaps.end(), [](const auto& a, const auto& b) { return a.time < b.time; });
     for (auto& s : snaps) add(std::move(s), "snapshot");
-    return last;
+    return src;
   }
   double dt = o.dt;
   if (!(dt > 0)) {
     log::warn("no --dt given for LIGGGHTS dumps: times are reported in timesteps");
     dt = 1.0;
   }
+  src.kind = "snapshots";
   for (auto& s : io::read_liggghts_dumps(inputs, dt)) {
     const double t = s.time;
     add(std::move(s), fmt::format("dump at t = {}", t));
   }
-  return last;
-}
-
-std::string direction_name(const Vec3& d) {
-  const char* names[3] = {"x", "y", "z"};
-  for (int k = 0; k < 3; ++k) {
-    if (std::abs(std::abs(d[k]) - 1.0) < 1e-9) return std::string(d[k] > 0 ? "+" : "-") + names[k];
-  }
-  return fmt::format("({:.3f}, {:.3f}, {:.3f})", d.x, d.y, d.z);
-}
-
-nlohmann::json null_if_nan(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-nlohmann::json to_json(const analysis::FlowSummary& s, const std::string& high_side) {
-  const auto& f = s.features;
-  nlohmann::json j;
-  j["angle_deg"] = {{"mean", s.status.stats.mean}, {"std", s.status.stats.std}, {"stderr", s.status.stats.stderr_mean},
-                    {"upper", null_if_nan(s.upper_deg)}, {"lower", null_if_nan(s.lower_deg)},
-                    {"dynamic", null_if_nan(s.dynamic_deg)}, {"samples", s.summarised}};
-  j["samples_total"] = s.samples;
-  j["first_avalanche_s"] = null_if_nan(s.first_avalanche_s);
-  j["mean_particle_speed_m_s"] = null_if_nan(f.snapshot.mean_speed);
-  j["steady_from_s"] = s.status.steady ? nlohmann::json(s.status.steady_from_time) : nlohmann::json(nullptr);
-  j["high_side"] = high_side;
-  j["regime"] = std::string(analysis::to_string(s.regime));
-  j["froude"] = null_if_nan(f.froude);
-  j["features"] = {{"wall_slip", null_if_nan(f.snapshot.wall_slip)},
-                   {"airborne_share", f.snapshot.airborne_share},
-                   {"carried_over_top_share", f.snapshot.carried_over_top_share},
-                   {"flowing_share", null_if_nan(f.snapshot.flowing_share)},
-                   {"resting_share", null_if_nan(f.resting_share)},
-                   {"avalanches", f.series.avalanches},
-                   {"avalanche_mean_drop_deg", f.series.avalanche_mean_drop_deg},
-                   {"avalanche_period_s", f.series.avalanche_period_s},
-                   {"angle_range_deg", f.series.angle_range_deg},
-                   {"curvature_normalized", f.curvature_normalized},
-                   {"s_shape_deg", f.s_shape_deg}};
-  return j;
-}
-
-// One CSV row per analysed snapshot, written atomically.
-void write_series_csv(const std::string& path, const std::vector<analysis::FlowSample>& samples) {
-  write_file_atomically(path, [&](std::ostream& out) {
-    out << "time_s,angle_deg,upper_deg,lower_deg,curvature_normalized,mean_speed_m_s,wall_slip,airborne_share,"
-           "flowing_share\n";
-    for (const analysis::FlowSample& s : samples)
-      out << fmt::format("{:.6g},{:.4f},{:.4f},{:.4f},{:.5g},{:.5g},{:.5g},{:.5g},{:.5g}\n", s.time, s.angle.angle_deg,
-                         s.angle.upper_deg, s.angle.lower_deg, s.angle.curvature_normalized, s.features.mean_speed,
-                         s.features.wall_slip, s.features.airborne_share, s.features.flowing_share);
-  });
-}
-
-void print_text(const analysis::FlowSummary& s, const std::string& high_side) {
-  const auto& st = s.status;
-  const auto& f = s.features;
-  fmt::print("angle: {:.2f} +- {:.2f} deg (std {:.2f} deg, {} samples{}), high side {}\n", st.stats.mean,
-             st.stats.stderr_mean, st.stats.std, s.summarised,
-             st.steady ? fmt::format(", steady from {:.4g} s", st.steady_from_time) : ", NOT steady", high_side);
-  fmt::print("upper {:.2f} deg, lower {:.2f} deg, dynamic (mean) {:.2f} deg\n", s.upper_deg, s.lower_deg, s.dynamic_deg);
-  fmt::print("regime: {} (Froude {:.4g})\n", analysis::to_string(s.regime), f.froude);
-  fmt::print("mean particle speed {:.4g} m/s; first avalanche {}\n", f.snapshot.mean_speed,
-             std::isfinite(s.first_avalanche_s) ? fmt::format("at t = {:.4g} s", s.first_avalanche_s) : std::string("none"));
-  fmt::print("features: wall slip {:.3f}, airborne {:.4f}, carried over the top {:.4f}, flowing {:.3f} (resting in {:.0f}% of the snapshots), "
-             "avalanches {} (mean drop {:.2f} deg), curvature kR {:.3f}, S-shape {:.2f} deg\n",
-             f.snapshot.wall_slip, f.snapshot.airborne_share, f.snapshot.carried_over_top_share,
-             f.snapshot.flowing_share, 100 * f.resting_share, f.series.avalanches, f.series.avalanche_mean_drop_deg, f.curvature_normalized,
-             f.s_shape_deg);
+  return src;
 }
 
 void run_analyze(const AnalyzeOptions& o) {
@@ -259,21 +254,44 @@ void run_analyze(const AnalyzeOptions& o) {
   cfg.rpm = o.rpm;
   if (const std::string file = case_file_of(o); !file.empty() && !(o.rpm > 0)) cfg.rpm = spec::load_case(file).rotation.speed_rpm;
   cfg.angle.exclude_wall_fraction = o.exclude_wall_fraction;
+  if (o.from_time_given) cfg.headline.from_s = o.from_time;
   analysis::FlowAnalyzer analyzer(geometry_from(o), cfg);
-  const io::Snapshot last = feed(o, analyzer);
-  if (analyzer.samples().empty())
-    throw ParameterError("--from-time", fmt::format("no snapshot at or after t = {} s", o.from_time));
+  const Source src = feed(o, analyzer);
+  if (analyzer.samples().empty()) {
+    if (src.count == 0) throw Error(fmt::format("{}: no sample to analyse", src.path));
+    throw ParameterError("--from-time", fmt::format("no sample at or after t = {} s: the {} ends at t = {:.4g} s ({} from t = "
+                                                    "{:.4g} s); give a time in that range",
+                                                    o.from_time, src.kind, src.t_last, src.count, src.t_first));
+  }
   const analysis::FlowSummary s = analyzer.summary();
-  const std::string high_side = direction_name(analyzer.frame().horizontal() * s.high_side);
-  if (!s.status.steady) log::warn("the flow did not become steady: statistics cover all {} samples", s.samples);
+  const std::string high_side = analysis::direction_name(analyzer.frame().horizontal() * s.high_side);
+  if (s.headline.rule == analysis::WindowRule::insufficient_data) log::warn("{}", s.headline.note);
+  else if (!s.headline.steady) log::warn("the angle did not test steady: {}", s.headline.note);
   if (!o.png.empty()) {
+    if (!src.last) throw Error("--png: " + src.path + " holds no snapshot to draw (the run folder has no VTK frames)");
     analysis::ImageSettings img;
     img.colour_by = o.colour_by == "type" ? analysis::ColourBy::type : analysis::ColourBy::speed;
-    analysis::write_cross_section_png(o.png, last, analyzer.frame(), &analyzer.samples().back().angle, img);
+    if (cfg.rpm > 0) img.labels.rpm = cfg.rpm;
+    img.labels.title = fs::path(src.path).filename().string();
+    img.labels.rotation_sense = s.features.snapshot.rotation_sense;  // as most of the window's samples show it
+    // the surface of the snapshot drawn (the last one), measured afresh when the samples came from angle.csv
+    analysis::FlowAnalyzer one(geometry_from(o), cfg);
+    const analysis::FlowSample& drawn = one.add(*src.last);
+    img.labels.angle_text = fmt::format("line-fit angle of this snapshot {:.2f}{}; {}", drawn.angle.angle_deg, io::degree_sign,
+                                        fmt::format("headline {:.2f} {} {:.2f}{}", s.headline.stats.mean, io::plus_minus_sign,
+                                                    s.headline.stats.stderr_mean, io::degree_sign));
+    analysis::write_cross_section_png(o.png, *src.last, analyzer.frame(), &drawn.angle, img);
   }
-  if (!o.series.empty()) write_series_csv(o.series, analyzer.samples());
-  if (o.json) fmt::print("{}\n", to_json(s, high_side).dump(2));
-  else print_text(s, high_side);
+  if (!o.series.empty()) analysis::write_flow_series(o.series, analyzer.samples());
+  if (o.json) {
+    nlohmann::json j;
+    j["schema_version"] = output_schema_version;
+    j["source"] = {{"kind", src.kind}, {"path", src.path}, {"count", src.count}};
+    j.update(analysis::measurement_json(s, high_side));
+    fmt::print("{}\n", j.dump(2));
+  } else {
+    fmt::print("measured from the {}\n{}", src.describe(), analysis::measurement_text(s, high_side));
+  }
 }
 
 }  // namespace
@@ -297,10 +315,13 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--png", opts->png, "write a cross-section image of the last snapshot");
   cmd->add_option("--colour-by", opts->colour_by, "image colours: speed or type")->check(CLI::IsMember({"speed", "type"}));
   cmd->add_flag("--json", opts->json, "print JSON instead of text");
-  cmd->add_option("--series", opts->series, "write the measurement of every snapshot to this CSV file");
+  cmd->add_option("--series", opts->series, "write the measurement of every sample to this CSV file (angle.csv's columns)");
   cmd->add_option("--from-time", opts->from_time,
-                  "analyse only the snapshots at or after this time in s (e.g. after the first avalanche)")
-      ->check(CLI::NonNegativeNumber);
+                  "average every sample at or after this time in s instead of the headline window rule "
+                  "(docs/MEASUREMENT.md)")
+      ->check(CLI::NonNegativeNumber)
+      ->each([opts](const std::string&) { opts->from_time_given = true; });
+  cmd->add_flag("--frames", opts->frames, "measure a run folder's VTK frames, not its angle series (angle.csv)");
   cmd->callback([opts] { run_analyze(*opts); });
 }
 

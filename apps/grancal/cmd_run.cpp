@@ -1,4 +1,5 @@
 // grancal run: one rotating-drum experiment from a case file.
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fmt/format.h>
@@ -9,6 +10,7 @@
 #include "commands.hpp"
 #include "grancal/core/atomic_file.hpp"
 #include "grancal/core/error.hpp"
+#include "grancal/drum/dry_run.hpp"
 #include "grancal/drum/run.hpp"
 #include "grancal/spec/case.hpp"
 
@@ -26,7 +28,21 @@ struct RunCommandOptions {
   double early_stop = 0.0;
   double checkpoint_every = 300.0;
   bool quiet = false;
+  bool dry_run = false;
 };
+
+void print_estimate(const drum::DrumSetup& setup, const drum::RunEstimate& e) {
+  std::printf("%s", fmt::format("dry run of {} (nothing simulated, nothing written):\n"
+                                "  particles: {} placed, {} rotating; dt {:.3g} s\n"
+                                "  settle: at most {:.4g} steps ({:.3g} s cap); rotation: {:.4g} steps ({:.4g} s)\n"
+                                "  work: at most {:.4g} particle-steps\n"
+                                "  engine rate measured on this case's placed fill ({} threads): {:.3g} particle-steps/s\n"
+                                "  estimated wall time: at most {:.0f} s ({:.1f} min); settling usually ends earlier, "
+                                "a settled bed has more contacts than the loose fill\n",
+                                setup.spec.info.name, e.placed, e.rotating, setup.timestep.dt, e.settle_steps,
+                                setup.spec.settling.max_time_s, e.rotate_steps, setup.rotation_time, e.particle_steps,
+                                e.threads, e.rate, e.wall_s, e.wall_s / 60.0).c_str());
+}
 
 extern "C" void on_interrupt(int) { drum::request_stop(); }
 
@@ -43,14 +59,21 @@ void print_summary(const std::filesystem::path& path) {
                                 j.value("particle_steps_per_s", 0.0), j.value("rpm", 0.0), j.value("froude", 0.0),
                                 j.value("critical_rpm", 0.0)).c_str());
   if (j.contains("angle_deg") && j["angle_deg"].is_object()) {
+    // the names and the order of analysis::headline_line (flow_output.cpp)
     const auto& a = j["angle_deg"];
-    std::printf("%s", fmt::format("  dynamic angle of repose {:.2f} +- {:.2f} deg (std {:.2f}, {} samples; upper {:.2f}, lower "
-                                  "{:.2f}), steady from {}, regime {}\n",
-                                  a.value("mean", 0.0), a.value("stderr", 0.0), a.value("std", 0.0), a.value("samples", 0),
-                                  a.value("upper", 0.0), a.value("lower", 0.0),
-                                  j["steady_from_s"].is_number() ? fmt::format("{:.3f} s", j["steady_from_s"].get<double>())
-                                                                 : std::string("(not steady)"),
+    const auto& w = j["window"];
+    const std::string rule = w.value("rule", std::string("?"));
+    const std::string state = rule == "insufficient_data" ? "INSUFFICIENT DATA" : j.value("steady", false) ? "steady" : "NOT steady";
+    auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
+    std::printf("%s", fmt::format("  dynamic angle of repose {:.2f} +- {:.2f} deg (line fit; std {:.2f} deg; {} samples from {:.4g} "
+                                  "to {:.4g} s; {}; window rule {})\n    window: {}\n"
+                                  "  upper {:.2f} deg, lower {:.2f} deg (their mean {:.2f} deg); regime {}\n",
+                                  number(a["mean"]), number(a["stderr"]), number(a["std"]), a.value("samples", 0),
+                                  number(w["from_s"]), number(w["to_s"]), state, rule, w.value("note", std::string()),
+                                  number(a["upper"]), number(a["lower"]), number(a["upper_lower_mean"]),
                                   j.value("regime", std::string("?"))).c_str());
+  } else if (!j.contains("settled_bed")) {
+    std::printf("  no angle measured (output.angle_interval_s = 0, or no snapshot showed a bed)\n");
   }
   if (j.contains("settled_bed")) std::printf("  settled bed: %s\n", j["settled_bed"].get<std::string>().c_str());
 }
@@ -71,6 +94,9 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--checkpoint-every", opt->checkpoint_every, "wall seconds between checkpoints (0 = only on Ctrl-C)")
       ->capture_default_str();
   cmd->add_flag("--quiet,-q", opt->quiet, "no progress output");
+  cmd->add_flag("--dry-run", opt->dry_run,
+                "print the particle-steps and the wall time they take at the engine rate measured here (a few seconds), "
+                "then stop");
   cmd->callback([opt] {
     drum::RunOptions ro;
     std::filesystem::path case_file = opt->case_file;
@@ -84,6 +110,10 @@ void add_run_command(CLI::App& app) {
     if (case_file.empty()) throw Error("run: name a case file (or --resume DIR)");
     const spec::CaseSpec spec = spec::load_case(case_file, ro.resume && opt->case_file.empty() ? std::vector<std::string>{} : opt->overrides);
     const drum::DrumSetup setup = drum::make_setup(spec);
+    if (opt->dry_run) {
+      print_estimate(setup, drum::estimate_run(setup, !opt->from_bed.empty(), opt->settle_only, opt->threads));
+      return;
+    }
     ro.threads = opt->threads;
     if (!opt->from_bed.empty()) ro.from_bed = opt->from_bed;
     ro.settle_only = opt->settle_only;

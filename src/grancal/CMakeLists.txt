@@ -28,7 +28,7 @@ grancal_module(probe       grancal_sim)
 grancal_module(benchmark   grancal_sim)
 # input, output and measurement
 grancal_module(spec        grancal_core tomlplusplus::tomlplusplus)
-grancal_module(io          grancal_core nlohmann_json::nlohmann_json PNG::PNG)
+grancal_module(io          grancal_core nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB)
 grancal_module(analysis    grancal_io)
 # the rotating-drum experiment: case -> model, fill, run control, outputs
 grancal_module(drum        grancal_spec grancal_sim grancal_analysis grancal_io nlohmann_json::nlohmann_json)

@@ -29,7 +29,7 @@ python3 - "$work" <<'PY'
 import json, sys
 d = sys.argv[1]
 sliding, smooth, carried = (json.load(open(f"{d}/{n}/summary.json")) for n in ("sliding", "smooth", "carried"))
-slip = lambda s: s["regime_features"]["wall_slip"]
+slip = lambda s: s["features"]["wall_slip"]
 assert slip(sliding) >= 0.5 and slip(smooth) >= 0.5, (slip(sliding), slip(smooth))
 assert slip(carried) < 0.5, slip(carried)
 assert abs(sliding["wall_facet_deg"] - 10.0) < 1e-4 and abs(carried["wall_facet_deg"] - 10.0) < 1e-4  # float32 STL

@@ -29,7 +29,7 @@ grep -q -- "--resume" "$work/first.log" || { cat "$work/first.log"; echo "FAIL: 
 python3 - "$work/whole/summary.json" "$work/parts/summary.json" <<'PY'
 import json, sys
 a, b = (json.load(open(p)) for p in sys.argv[1:3])
-for k in ["particles", "lost_particles", "fill_fraction", "simulated_s", "angle_deg", "mean_drive_torque_nm"]:
+for k in ["particles", "lost_particles", "fill_fraction", "simulated_s", "angle_deg", "mean_drive_torque_N_m"]:
     if a[k] != b[k]:
         print(f"FAIL: {k}: uninterrupted {a[k]}, resumed {b[k]}"); sys.exit(1)
 print(f"same summary: {a['particles']} particles, angle {a['angle_deg']['mean']} deg")

@@ -41,13 +41,13 @@ def measure(rpm):
             "peak": None if t0 is None else angle_at(angle_rows(series), t0),
         }
     # torque about +y through the origin: LIGGGHTS -(f_cad[5] + f_cad2[5]) (the bed on both
-    # turning meshes), grancal drive_torque_nm (what the drive supplies to all turning walls)
+    # turning meshes), grancal drive_torque_N_m (drive_torque_nm before schema 2) (what the drive supplies to all turning walls)
     head, rows = read_thermo(os.path.join(d, "log.rotate"))[-1]
     col = lambda name: head.index("f_" + name) if "f_" + name in head else head.index(name)
     c1, c2 = col("cad[5]"), col("cad2[5]")
     r["liggghts"]["torque"] = mean_after([(row[0] * 1e-6, -(row[c1] + row[c2])) for row in rows], start)
     gc_rows = csv.DictReader(open(os.path.join(d, "grancal", "series.csv")))
-    r["grancal"]["torque"] = mean_after([(float(x["time_s"]), float(x["drive_torque_nm"])) for x in gc_rows], start)
+    r["grancal"]["torque"] = mean_after([(float(x["time_s"]), float(x.get("drive_torque_N_m", x.get("drive_torque_nm")))) for x in gc_rows], start)
     r["liggghts"]["rate"] = loop_rate(os.path.join(d, "log.rotate"))
     r["liggghts"]["wall_s"] = float(open(os.path.join(d, "liggghts_wall_s")).read())
     s = json.load(open(os.path.join(d, "grancal", "summary.json")))

@@ -31,12 +31,12 @@ window = float(open(os.path.join(out, "window_from_s")).read())
 gc_summary = json.load(open(os.path.join(gc_dir, "summary.json")))
 
 # drum torque: LIGGGHTS -f_cad[5] (the bed's torque on the turning mesh, about +y through
-# the origin), grancal drive_torque_nm; both averaged over each run's steady part
+# the origin), grancal drive_torque_N_m (drive_torque_nm before schema 2); both averaged over each run's steady part
 blocks = read_thermo(os.path.join(lig_dir, "post", "log.rotate"))
 head, rows = blocks[-1]
 ci = head.index("cad[5]") if "cad[5]" in head else head.index("f_cad[5]")
 lig_torque = [(r[0] * 1e-6, -r[ci]) for r in rows]
-gc_torque = [(float(r["time_s"]), float(r["drive_torque_nm"])) for r in csv.DictReader(open(os.path.join(gc_dir, "series.csv")))]
+gc_torque = [(float(r["time_s"]), float(r.get("drive_torque_N_m", r.get("drive_torque_nm")))) for r in csv.DictReader(open(os.path.join(gc_dir, "series.csv")))]
 
 
 lt, gt = mean_after(lig_torque, window), mean_after(gc_torque, window)

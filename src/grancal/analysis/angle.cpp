@@ -102,8 +102,8 @@ AngleMeasurement measure_angle(const SurfaceProfile& p, double drum_radius, cons
   m.middle_deg = third_angle(m.u_from + third, m.u_to - third);
   m.upper_deg = m.high_side > 0 ? high_third : low_third;
   m.lower_deg = m.high_side > 0 ? low_third : high_third;
-  m.dynamic_deg = 0.5 * (m.upper_deg + m.lower_deg);
-  m.s_shape_deg = m.middle_deg - m.dynamic_deg;
+  m.upper_lower_mean_deg = 0.5 * (m.upper_deg + m.lower_deg);
+  m.s_shape_deg = m.middle_deg - m.upper_lower_mean_deg;
   m.curvature = parabola_curvature(p, m.u_from, m.u_to);
   m.curvature_normalized = m.curvature * drum_radius;
   return m;

@@ -4,8 +4,9 @@
 //    measured surface's u range less exclude_wall_fraction of its length at EACH end;
 //    angle = atan|b|, reported positive, with high_side = sign(b) (+1: high at +u).
 //  - upper / lower angles: the same fit on the upper and lower thirds of that central
-//    part; dynamic_deg is their mean (the thesis's dynamic angle, after Xu et al. 2010).
-//  - s_shape_deg: middle-third angle minus the mean of upper and lower (> 0 for an S or
+//    part; upper_lower_mean_deg is their mean (what the thesis, after Xu et al. 2010, calls
+//    the dynamic angle; grancal's headline is the line-fit angle, docs/MEASUREMENT.md).
+//  - s_shape_deg: middle-third angle minus upper_lower_mean_deg (> 0 for an S or
 //    kidney-shaped surface that is steepest in the middle).
 //  - curvature: from the quadratic fit v = c0 + c1 u + c2 u^2 over the central part,
 //    kappa = 2 c2 / (1 + c1^2)^(3/2) at its midpoint (1/m; > 0 concave up), and
@@ -29,7 +30,7 @@ struct LineFit {
 struct AngleMeasurement {
   double angle_deg = 0;
   int high_side = 0;  // +1: surface higher at +u (frame.horizontal()), -1: at -u
-  double upper_deg = 0, lower_deg = 0, middle_deg = 0, dynamic_deg = 0, s_shape_deg = 0;
+  double upper_deg = 0, lower_deg = 0, middle_deg = 0, upper_lower_mean_deg = 0, s_shape_deg = 0;
   double curvature = 0, curvature_normalized = 0;
   LineFit fit;
   double u_from = 0, u_to = 0;  // the central part used for the fit (m)

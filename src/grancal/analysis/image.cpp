@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <numeric>
 
+#include "grancal/analysis/flow_output.hpp"
 #include "grancal/core/error.hpp"
 
 namespace grancal::analysis {
@@ -58,9 +59,45 @@ void draw_surface(io::Image& img, const Canvas& c, const DrumFrame& frame, const
   }
   io::draw_line(img, c.x(u0), c.y(b + k * u0), c.x(u1), c.y(b + k * u1), 3, black);
   io::draw_line(img, c.x(a.u_from), c.y(b + k * a.u_from), c.x(a.u_to), c.y(b + k * a.u_to), 5, {200, 0, 0});
-  const int scale = std::max(2, img.height() / 250);
-  const std::string label = fmt::format("{:.2f}{}", a.angle_deg, io::degree_sign);
-  io::draw_text(img, c.margin, c.margin / 4, label, scale, black);
+}
+
+int text_scale(const io::Image& img) { return std::max(1, img.height() / 420); }
+
+// Case and time on the first line, speed, sense and view on the second (top margin);
+// the angle at the bottom, the scale bar at the bottom left.
+void draw_labels(io::Image& img, const Canvas& c, const io::Snapshot& s, const DrumFrame& frame, const AngleMeasurement* angle,
+                 const ImageLabels& labels) {
+  const int scale = text_scale(img), line = 10 * scale, x = c.margin / 4;
+  std::string first = labels.title.empty() ? std::string() : labels.title + "   ";
+  first += fmt::format("t = {:.3f} s", s.time);
+  io::draw_text(img, x, c.margin / 8, first, scale, black);
+  std::string second;
+  if (std::isfinite(labels.rpm)) second = fmt::format("{:.4g} rpm", std::abs(labels.rpm));
+  if (labels.rotation_sense != 0) second += (second.empty() ? "" : ", ") + rotation_sense_in_view(labels.rotation_sense);
+  second += (second.empty() ? "" : "; ") + view_side(frame);
+  io::draw_text(img, x, c.margin / 8 + line, second, scale, black);
+  std::string angle_line = labels.angle_text;
+  if (angle_line.empty() && angle != nullptr)
+    angle_line = fmt::format("line-fit angle of this snapshot {:.2f}{}", angle->angle_deg, io::degree_sign);
+  if (!angle_line.empty()) io::draw_text(img, x, img.height() - c.margin / 8 - 8 * scale, angle_line, scale, {170, 0, 0});
+  // scale bar, bottom left of the drum
+  const double length = scale_bar_length(frame.radius());
+  const int bx0 = x, bx1 = x + static_cast<int>(std::lround(length * c.scale));
+  const int by = img.height() - c.margin / 8 - 8 * scale - line - 2 * scale;
+  io::fill_rect(img, bx0, by, bx1, by + scale + 1, black);
+  io::fill_rect(img, bx0, by - 3 * scale, bx0 + scale, by + scale + 1, black);
+  io::fill_rect(img, bx1 - scale, by - 3 * scale, bx1, by + scale + 1, black);
+  io::draw_text(img, bx1 + 3 * scale, by - 3 * scale, fmt::format("{:g} mm", length * 1e3), scale, black);
+}
+
+void draw_type_legend(io::Image& img, const Canvas& c, int first_type, bool has_other) {
+  const int scale = text_scale(img), line = 10 * scale;
+  const int x = img.width() - c.margin / 4 - io::text_width("type 00 ", scale) - 8 * scale, y = c.margin / 8;
+  io::fill_rect(img, x, y, x + 6 * scale, y + 6 * scale, type_a);
+  io::draw_text(img, x + 8 * scale, y, fmt::format("type {}", first_type), scale, black);
+  if (!has_other) return;
+  io::fill_rect(img, x, y + line, x + 6 * scale, y + line + 6 * scale, type_b);
+  io::draw_text(img, x + 8 * scale, y + line, "others", scale, black);
 }
 
 void draw_colour_bar(io::Image& img, const Canvas& c, double vmax) {
@@ -95,7 +132,32 @@ io::Image render_cross_section(const io::Snapshot& s, const DrumFrame& frame, co
   io::draw_circle(img, c.cx, c.cy, frame.radius() * c.scale, 3, grey);
   if (angle != nullptr) draw_surface(img, c, frame, *angle);
   if (cfg.colour_by == ColourBy::speed) draw_colour_bar(img, c, vmax);
+  if (cfg.colour_by == ColourBy::type) {
+    const int first_type = s.type.empty() ? 1 : *std::min_element(s.type.begin(), s.type.end());
+    const bool other = std::any_of(s.type.begin(), s.type.end(), [&](int t) { return t != first_type; });
+    draw_type_legend(img, c, first_type, other);
+  }
+  draw_labels(img, c, s, frame, angle, cfg.labels);
   return img;
+}
+
+std::string rotation_sense_in_view(int sense) {
+  if (sense == 0) return "rotation sense unknown";
+  return sense > 0 ? "turning clockwise in this view" : "turning anticlockwise in this view";
+}
+
+std::string view_side(const DrumFrame& frame) {
+  const std::string along = direction_name(frame.axis());
+  const std::string from = direction_name(frame.axis() * -1.0);
+  return fmt::format("seen from {}, looking along {}", from, along);
+}
+
+double scale_bar_length(double radius) {
+  const double target = 0.25 * radius;
+  const double decade = std::pow(10.0, std::floor(std::log10(target)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * decade <= target) return m * decade;
+  return decade;
 }
 
 void write_cross_section_png(const std::filesystem::path& path, const io::Snapshot& s, const DrumFrame& frame,

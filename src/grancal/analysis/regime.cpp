@@ -16,6 +16,7 @@ std::string_view to_string(Regime r) {
     case Regime::cascading: return "cascading";
     case Regime::cataracting: return "cataracting";
     case Regime::centrifuging: return "centrifuging";
+    case Regime::insufficient_data: return "insufficient data";
   }
   return "unknown";
 }
@@ -97,13 +98,8 @@ SnapshotFeatures measure_snapshot_features(const io::Snapshot& s, const DrumFram
   return f;
 }
 
-SeriesFeatures measure_series_features(std::span<const double> t, std::span<const double> x, const FeatureSettings& cfg) {
-  if (t.size() != x.size()) throw Error("series features: times and angles differ in length");
-  SeriesFeatures f;
-  if (x.empty()) return f;
-  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
-  f.angle_range_deg = *hi - *lo;
-  double total_drop = 0, first_start = 0, last_start = 0;
+std::vector<Avalanche> find_avalanches(std::span<const double> x, double drop_deg) {
+  std::vector<Avalanche> out;
   std::size_t k = 0;
   while (k + 1 < x.size()) {
     if (x[k + 1] >= x[k]) {
@@ -112,16 +108,26 @@ SeriesFeatures measure_series_features(std::span<const double> t, std::span<cons
     }
     const std::size_t start = k;
     while (k + 1 < x.size() && x[k + 1] < x[k]) ++k;  // a run of falling samples
-    const double drop = x[start] - x[k];
-    if (drop >= cfg.avalanche_drop_deg) {
-      if (f.avalanches == 0) first_start = f.first_avalanche_s = t[start];
-      last_start = t[start];
-      ++f.avalanches;
-      total_drop += drop;
-    }
+    if (x[start] - x[k] >= drop_deg) out.push_back({start, k});
   }
-  if (f.avalanches > 0) f.avalanche_mean_drop_deg = total_drop / static_cast<double>(f.avalanches);
-  if (f.avalanches > 1) f.avalanche_period_s = (last_start - first_start) / static_cast<double>(f.avalanches - 1);
+  return out;
+}
+
+SeriesFeatures measure_series_features(std::span<const double> t, std::span<const double> x, const FeatureSettings& cfg) {
+  if (t.size() != x.size()) throw Error("series features: times and angles differ in length");
+  SeriesFeatures f;
+  if (x.empty()) return f;
+  const auto [lo, hi] = std::minmax_element(x.begin(), x.end());
+  f.angle_range_deg = *hi - *lo;
+  const std::vector<Avalanche> avalanches = find_avalanches(x, cfg.avalanche_drop_deg);
+  f.avalanches = avalanches.size();
+  if (avalanches.empty()) return f;
+  double total_drop = 0;
+  for (const Avalanche& a : avalanches) total_drop += x[a.start] - x[a.end];
+  f.first_avalanche_s = t[avalanches.front().start];
+  f.avalanche_mean_drop_deg = total_drop / static_cast<double>(f.avalanches);
+  if (f.avalanches > 1)
+    f.avalanche_period_s = (t[avalanches.back().start] - t[avalanches.front().start]) / static_cast<double>(f.avalanches - 1);
   return f;
 }
 

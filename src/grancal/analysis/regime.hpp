@@ -26,6 +26,7 @@
 #include <cstddef>
 #include <span>
 #include <string_view>
+#include <vector>
 
 #include "grancal/analysis/angle.hpp"
 #include "grancal/analysis/drum_frame.hpp"
@@ -33,7 +34,9 @@
 
 namespace grancal::analysis {
 
-enum class Regime { slipping, slumping, rolling, cascading, cataracting, centrifuging };
+// insufficient_data: too few samples to name one (FlowAnalyzer's headline window holds fewer
+// than HeadlineSettings::min_samples); classify_regime never returns it.
+enum class Regime { slipping, slumping, rolling, cascading, cataracting, centrifuging, insufficient_data };
 std::string_view to_string(Regime regime);
 
 // Fr = w^2 R / g with w = 2 pi n / 60 (PHYSICS.md, "Drum quantities").
@@ -68,6 +71,13 @@ struct SeriesFeatures {
 };
 SeriesFeatures measure_series_features(std::span<const double> times, std::span<const double> angles_deg,
                                        const FeatureSettings& settings = {});
+
+// The avalanches of an angle series: runs of falling samples [start, end] whose total fall
+// x[start] - x[end] is at least drop_deg, in order.
+struct Avalanche {
+  std::size_t start = 0, end = 0;
+};
+std::vector<Avalanche> find_avalanches(std::span<const double> angles_deg, double drop_deg);
 
 struct RegimeFeatures {
   double froude = 0;  // NaN when the drum speed is unknown

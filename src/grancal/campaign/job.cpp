@@ -181,7 +181,8 @@ RunRecord record_from_outcome(const Job& job, const JobOutcome& o) {
     r.angle = {number_field(a, "mean"), number_field(a, "std"), number_field(a, "stderr"),
                number_field(a, "upper"), number_field(a, "lower"), static_cast<int>(number_field(a, "samples"))};
     r.regime = s.value("regime", "");
-    // null when the run never became steady (its angle then averages every sample)
+    // null when the run's window is not a tested steady state (docs/MEASUREMENT.md: the angle is
+    // then averaged from the first avalanche + 0.1 s, or after the rise)
     const auto steady = s.find("steady_from_s");
     r.steady_from_s = steady != s.end() && steady->is_number() ? steady->get<double>() : NAN;
     r.simulated_s = s.value("simulated_s", 0.0);

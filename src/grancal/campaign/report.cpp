@@ -6,6 +6,7 @@
 
 #include "grancal/calibration/answer.hpp"
 #include "grancal/core/atomic_file.hpp"
+#include "grancal/core/constants.hpp"
 #include "grancal/core/error.hpp"
 
 namespace grancal::campaign {
@@ -123,6 +124,7 @@ std::string answer_table(const CampaignSpec& spec, const nlohmann::json& a) {
 nlohmann::json write_answer(const CampaignSpec& spec, const std::vector<RunRecord>& runs, const std::filesystem::path& out) {
   write_file_atomically(out / "runs.csv", runs_csv(spec, runs));
   nlohmann::json doc;
+  doc["schema_version"] = output_schema_version;  // docs/OUTPUTS.md
   doc["campaign"] = {{"name", spec.name}, {"file", spec.file.string()}, {"design", to_string(spec.design.kind)},
                      {"parameters", spec.parameter_names()}, {"runs", runs.size()}, {"grancal_version", GRANCAL_VERSION}};
   for (const Parameter& p : spec.parameters)

@@ -8,6 +8,7 @@
 
 #include "grancal/campaign/expression.hpp"
 #include "grancal/core/atomic_file.hpp"
+#include "grancal/core/constants.hpp"
 #include "grancal/core/error.hpp"
 #include "grancal/core/random.hpp"
 
@@ -52,6 +53,7 @@ void run_synthetic(const SyntheticRun& run) {
   const double sd = std::sqrt(var);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const nlohmann::json summary = {
+      {"schema_version", output_schema_version},
       {"experiment", "synthetic"},
       {"particles", 1000},
       {"lost_particles", 0},

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "grancal/analysis/flow_analyzer.hpp"
+#include "grancal/analysis/flow_output.hpp"
 #include "grancal/analysis/image.hpp"
 #include "grancal/core/atomic_file.hpp"
 #include "grancal/core/binary_io.hpp"
@@ -116,7 +117,7 @@ analysis::FlowSettings flow_settings(const DrumSetup& setup, double stderr_targe
   analysis::FlowSettings f;
   f.rpm = setup.spec.rotation.speed_rpm;
   f.gravity = norm(setup.gravity);
-  f.monitor.target_stderr_deg = stderr_target;
+  f.headline.target_stderr_deg = stderr_target;
   return f;
 }
 
@@ -284,7 +285,6 @@ class DrumRun {
     state_.time = 0.0;  // the rotation clock: the drum's motion starts at t = 0
     state_.forces_valid = false;
     c_.next_series = c_.next_angle = c_.next_vtk = 0.0;
-    outputs_.write_walls(setup_);
   }
 
   RunResult finish_settle_only(Clock::time_point session_start) {
@@ -319,12 +319,14 @@ class DrumRun {
       try {
         const analysis::FlowSample& sample = flow_.add(snapshot_of(state_));
         c_.last_angle = sample.angle.angle_deg;
+        if (flow_.samples().size() % 50 == 0) outputs_.write_angle_series(flow_);  // current for a watching user
       } catch (const Error& e) {
         log::debug("angle not measured at t = {:.4g} s: {}", state_.time, e.what());
       }
       if (stderr_target_ > 0.0 && state_.time >= min_rotation && flow_.should_stop()) {
         c_.early_stopped = true;
-        log::info("early stop at t = {:.4g} s: standard error of the angle below {:.3g} deg", state_.time, stderr_target_);
+        log::info("early stop at t = {:.4g} s: the headline angle is steady and its standard error is below {:.3g} deg",
+                  state_.time, stderr_target_);
       }
     }
     if (o.series_interval_s > 0.0 && t >= c_.next_series) {
@@ -344,6 +346,7 @@ class DrumRun {
   nlohmann::json base_summary() const {
     const TimestepReport& ts = setup_.timestep;
     nlohmann::json j;
+    j["schema_version"] = output_schema_version;
     j["case"] = setup_.spec.info.name;
     j["grancal_version"] = GRANCAL_VERSION;
     j["particles"] = state_.particles.size();
@@ -379,28 +382,16 @@ class DrumRun {
     j["wall_facet_deg"] = std::isfinite(setup_.wall_facet_deg) ? nlohmann::json(setup_.wall_facet_deg) : nlohmann::json(nullptr);
     j["warnings"] = nlohmann::json::array();
     if (const auto w = wall_warning()) j["warnings"].push_back(*w);
-    j["mean_drive_torque_nm"] = outputs_.mean_torque(flow_.steady() ? flow_.summary().status.steady_from_time : 0.0);
     if (flow_.samples().empty()) {
+      j["mean_drive_torque_N_m"] = outputs_.mean_torque(0.0);
       j["angle_deg"] = nullptr;
       j["regime"] = nullptr;
       return j;
     }
     const analysis::FlowSummary f = flow_.summary();
-    j["angle_deg"] = {{"mean", f.status.stats.mean}, {"std", f.status.stats.std}, {"stderr", f.status.stats.stderr_mean},
-                      {"upper", f.upper_deg}, {"lower", f.lower_deg}, {"dynamic", f.dynamic_deg},
-                      {"samples", f.summarised}, {"all_samples", f.samples}};
-    j["steady"] = f.status.steady;
-    j["steady_from_s"] = f.status.steady ? nlohmann::json(f.status.steady_from_time) : nlohmann::json(nullptr);
-    j["regime"] = std::string(analysis::to_string(f.regime));
-    j["first_avalanche_s"] = std::isfinite(f.first_avalanche_s) ? nlohmann::json(f.first_avalanche_s) : nlohmann::json(nullptr);
-    const analysis::RegimeFeatures& r = f.features;
-    j["mean_particle_speed_m_s"] = r.snapshot.mean_speed;
-    j["regime_features"] = {{"froude", r.froude}, {"wall_slip", r.snapshot.wall_slip}, {"airborne_share", r.snapshot.airborne_share},
-                            {"carried_over_top_share", r.snapshot.carried_over_top_share},
-                            {"flowing_share", r.snapshot.flowing_share}, {"resting_share", r.resting_share},
-                            {"avalanches", r.series.avalanches},
-                            {"avalanche_period_s", r.series.avalanche_period_s}, {"angle_range_deg", r.series.angle_range_deg},
-                            {"curvature_normalized", r.curvature_normalized}, {"s_shape_deg", r.s_shape_deg}};
+    // over the same window as the angle
+    j["mean_drive_torque_N_m"] = outputs_.mean_torque(f.headline.from_s);
+    j.update(analysis::measurement_json(f, analysis::direction_name(flow_.frame().horizontal() * f.high_side)));
     return j;
   }
 

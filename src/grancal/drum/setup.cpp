@@ -138,6 +138,7 @@ void add_analytic_walls(const spec::CaseSpec& c, DrumSetup& s) {
   for (auto& tri : soup)
     for (Vec3& v : tri) v += s.center;
   s.display_meshes.push_back(mesh::TriangleMesh::from_soup(soup));
+  s.display_motions.push_back(mesh::rotation_rpm(s.center, s.axis, c.rotation.speed_rpm, s.ramp_time));  // the side turns
 }
 
 void add_mesh_walls(const spec::CaseSpec& c, DrumSetup& s) {
@@ -173,6 +174,8 @@ void add_mesh_walls(const spec::CaseSpec& c, DrumSetup& s) {
                                             "its transform) lies entirely outside the drum; check its scale and translation",
                                             m.file.string(), box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z));
     s.display_meshes.push_back(tri);
+    s.display_motions.push_back(m.rotates_with_drum ? mesh::rotation_rpm(s.center, s.axis, c.rotation.speed_rpm, s.ramp_time)
+                                                    : mesh::static_motion());
     MeshWall w;
     w.name = m.name;
     w.type = type_index(s, m.material, m.where);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "grancal/mesh/motion.hpp"
 #include "grancal/mesh/triangle_mesh.hpp"
 #include "grancal/model/model.hpp"
 #include "grancal/model/timestep.hpp"
@@ -49,6 +50,7 @@ struct DrumSetup {
   // facets (360/N deg for an N-gon drum, mesh/facet_kinks.hpp); NaN for analytic walls or a
   // side without kinks.
   double wall_facet_deg = NAN;
+  std::vector<mesh::MeshMotion> display_motions;   // per display mesh: its motion (rotation clock)
 };
 
 // Throws grancal::InputError (file:line of the offending key) or ParameterError.

@@ -33,12 +33,13 @@ void fill_disc(Image& img, double cx, double cy, double radius, Rgb c);
 void draw_circle(Image& img, double cx, double cy, double radius, double thickness, Rgb c);
 void draw_line(Image& img, double x0, double y0, double x1, double y1, double thickness, Rgb c);
 
-// Text in a built-in 5x7 font, `scale` pixels per font dot. Knows the digits and
-// ". - + e E m s / ( ) = %" and a degree sign written as '\xb0' or "deg" is up to the caller;
-// other characters draw as a blank. Returns the width drawn in pixels.
+// Text in a built-in 5x7 font, `scale` pixels per font dot. Knows the digits, the Latin
+// letters, ". , : ; - + / ( ) = % _ < > | '" and degree_sign / plus_minus_sign; other
+// characters draw as a blank. Returns the width drawn in pixels.
 int draw_text(Image& img, int x, int y, std::string_view text, int scale, Rgb c);
 int text_width(std::string_view text, int scale);
-constexpr char degree_sign = '\x7f';  // draws a small circle
+constexpr char degree_sign = '\x7f';      // draws a small circle
+constexpr char plus_minus_sign = '\x7e';  // draws +- as one sign (ASCII '~' is not in the font)
 
 // A perceptually ordered colour map (blue - cyan - green - yellow - red) for t in [0, 1].
 Rgb colour_map(double t);

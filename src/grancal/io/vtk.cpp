@@ -1,11 +1,15 @@
 #include "grancal/io/vtk.hpp"
 
 #include <charconv>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <fmt/format.h>
 #include <ostream>
 
 #include "grancal/core/atomic_file.hpp"
 #include "grancal/core/error.hpp"
+#include "grancal/io/vtk_appended.hpp"
 #include "grancal/io/xml.hpp"
 
 namespace grancal::io {
@@ -14,51 +18,77 @@ namespace {
 
 // ------------------------------------------------------------------ writing
 
-void write_header(std::ostream& out) {
-  out << "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
-         "  <PolyData>\n";
-}
+// Where the arrays of one file go: inline ASCII text, or compressed into the appended block.
+struct ArrayWriter {
+  VtkFormat format;
+  std::string appended;
 
+  void header(std::ostream& out) const {
+    out << "<?xml version=\"1.0\"?>\n"
+           "<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\""
+        << (format == VtkFormat::binary ? " compressor=\"vtkZLibDataCompressor\"" : "") << ">\n  <PolyData>\n";
+  }
+
+  template <typename T>
+  void array(std::ostream& out, const char* vtk_type, const char* name, int components, const std::vector<T>& values) {
+    out << "        <DataArray type=\"" << vtk_type << "\" Name=\"" << name << "\"";
+    if (components != 1) out << " NumberOfComponents=\"" << components << "\"";
+    if (format == VtkFormat::binary) {
+      out << " format=\"appended\" offset=\"" << appended.size() << "\"/>\n";
+      appended += vtk_appended::compress(values.data(), values.size() * sizeof(T));
+      return;
+    }
+    out << " format=\"ascii\">\n";
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      if constexpr (std::is_floating_point_v<T>) out << fmt::format("{:.17g}", values[k]);
+      else out << values[k];
+      out << ((k + 1) % static_cast<std::size_t>(components) == 0 ? '\n' : ' ');
+    }
+    out << "        </DataArray>\n";
+  }
+
+  void vectors(std::ostream& out, const char* name, const std::vector<Vec3>& v) {
+    std::vector<double> flat;
+    flat.reserve(3 * v.size());
+    for (const Vec3& p : v) flat.insert(flat.end(), {p.x, p.y, p.z});
+    array(out, "Float64", name, 3, flat);
+  }
+
+  void points(std::ostream& out, const std::vector<Vec3>& points) {
+    out << "      <Points>\n";
+    vectors(out, "Points", points);
+    out << "      </Points>\n";
+  }
+
+  // Cells of `per_cell` consecutive indices each (Verts: 1, Polys: 3).
+  void cells(std::ostream& out, const char* section, const std::vector<std::int64_t>& connectivity, int per_cell) {
+    out << "      <" << section << ">\n";
+    array(out, "Int64", "connectivity", 1, connectivity);
+    std::vector<std::int64_t> offsets;
+    offsets.reserve(connectivity.size() / static_cast<std::size_t>(per_cell));
+    for (std::size_t k = 1; k * static_cast<std::size_t>(per_cell) <= connectivity.size(); ++k)
+      offsets.push_back(static_cast<std::int64_t>(k) * per_cell);
+    array(out, "Int64", "offsets", 1, offsets);
+    out << "      </" << section << ">\n";
+  }
+
+  void footer(std::ostream& out) const {
+    out << "    </Piece>\n  </PolyData>\n";
+    if (format == VtkFormat::binary) {
+      out << "  <AppendedData encoding=\"raw\">\n   _";
+      out.write(appended.data(), static_cast<std::streamsize>(appended.size()));
+      out << "\n  </AppendedData>\n";
+    }
+    out << "</VTKFile>\n";
+  }
+};
+
+// The time as FieldData, always ASCII (one number; read back by read_time).
 void write_time(std::ostream& out, double time) {
   out << "    <FieldData>\n"
          "      <DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" format=\"ascii\">"
       << fmt::format("{:.17g}", time) << "</DataArray>\n    </FieldData>\n";
 }
-
-void write_vectors(std::ostream& out, const char* name, const std::vector<Vec3>& values) {
-  out << "        <DataArray type=\"Float64\" Name=\"" << name << "\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-  for (const Vec3& v : values) out << fmt::format("{:.17g} {:.17g} {:.17g}\n", v.x, v.y, v.z);
-  out << "        </DataArray>\n";
-}
-
-template <typename T>
-void write_scalars(std::ostream& out, const char* vtk_type, const char* name, const std::vector<T>& values) {
-  out << "        <DataArray type=\"" << vtk_type << "\" Name=\"" << name << "\" format=\"ascii\">\n";
-  for (const T& v : values) {
-    if constexpr (std::is_floating_point_v<T>) out << fmt::format("{:.17g}\n", v);
-    else out << v << '\n';
-  }
-  out << "        </DataArray>\n";
-}
-
-void write_points(std::ostream& out, const std::vector<Vec3>& points) {
-  out << "      <Points>\n";
-  write_vectors(out, "Points", points);
-  out << "      </Points>\n";
-}
-
-// Cells of `per_cell` consecutive indices each (Verts: 1, Polys: 3).
-void write_cells(std::ostream& out, const char* section, const std::vector<std::int64_t>& connectivity, int per_cell) {
-  out << "      <" << section << ">\n"
-      << "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (std::int64_t c : connectivity) out << c << '\n';
-  out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t k = 1; k * static_cast<std::size_t>(per_cell) <= connectivity.size(); ++k) out << k * per_cell << '\n';
-  out << "        </DataArray>\n      </" << section << ">\n";
-}
-
-void write_footer(std::ostream& out) { out << "    </Piece>\n  </PolyData>\n</VTKFile>\n"; }
 
 std::string xml_escape(const std::string& s) {
   std::string out;
@@ -85,11 +115,62 @@ std::string file_of(const std::filesystem::path& p) { return p.string(); }
   throw InputError({file_of(path), line, 0}, what);
 }
 
+std::size_t parse_count(const std::filesystem::path& path, const xml::Element& e, const char* key);
+
+// The appended block of the file being read (set by read_snapshot_vtp for its duration).
+struct AppendedBlock {
+  std::string data;
+  bool compressed = false;
+};
+thread_local const AppendedBlock* current_appended = nullptr;
+
+template <typename T>
+void widen(const std::vector<unsigned char>& bytes, std::vector<double>& out) {
+  const std::size_t n = bytes.size() / sizeof(T);
+  out.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    T v;
+    std::memcpy(&v, bytes.data() + k * sizeof(T), sizeof(T));
+    out.push_back(static_cast<double>(v));
+  }
+}
+
+std::vector<double> appended_numbers(const std::filesystem::path& path, const xml::Element& array) {
+  const std::string name = array.attribute("Name").value_or("?");
+  if (current_appended == nullptr) fail_at(path, array.line, "DataArray '" + name + "' is appended, but the file has no <AppendedData>");
+  const std::size_t offset = parse_count(path, array, "offset");
+  const std::string where = fmt::format("{}:{}: DataArray '{}'", path.string(), array.line, name);
+  std::vector<unsigned char> bytes;
+  if (current_appended->compressed) {
+    bytes = vtk_appended::decompress(current_appended->data, offset, where);
+  } else {  // [UInt64 byte count][bytes]
+    const std::string& d = current_appended->data;
+    if (offset + 8 > d.size()) fail_at(path, array.line, "DataArray '" + name + "': offset past the appended data");
+    std::uint64_t size = 0;
+    std::memcpy(&size, d.data() + offset, 8);
+    if (size > d.size() - offset - 8) fail_at(path, array.line, "DataArray '" + name + "': its data runs past the end of the file");
+    bytes.assign(d.begin() + static_cast<long>(offset + 8), d.begin() + static_cast<long>(offset + 8 + size));
+  }
+  const std::string type = array.attribute("type").value_or("?");
+  std::vector<double> out;
+  if (type == "Float64") widen<double>(bytes, out);
+  else if (type == "Float32") widen<float>(bytes, out);
+  else if (type == "Int64") widen<std::int64_t>(bytes, out);
+  else if (type == "UInt64") widen<std::uint64_t>(bytes, out);
+  else if (type == "Int32") widen<std::int32_t>(bytes, out);
+  else if (type == "UInt32") widen<std::uint32_t>(bytes, out);
+  else if (type == "Int8") widen<std::int8_t>(bytes, out);
+  else if (type == "UInt8") widen<std::uint8_t>(bytes, out);
+  else fail_at(path, array.line, "DataArray '" + name + "' has type '" + type + "', expected Float64, Float32 or an integer type");
+  return out;
+}
+
 std::vector<double> parse_numbers(const std::filesystem::path& path, const xml::Element& array) {
   const std::string format = array.attribute("format").value_or("ascii");
+  if (format == "appended") return appended_numbers(path, array);
   if (format != "ascii") {
     fail_at(path, array.line, "DataArray '" + array.attribute("Name").value_or("?") + "' has format '" + format +
-                                  "'; only ascii is supported (grancal writes ascii)");
+                                  "'; grancal reads ascii and appended arrays (inline base64 'binary' is not supported)");
   }
   std::vector<double> values;
   const char* p = array.text.data();
@@ -185,31 +266,32 @@ double read_time(const std::filesystem::path& path, const xml::Element& root) {
 
 }  // namespace
 
-void write_snapshot_vtp(const std::filesystem::path& path, const Snapshot& s) {
+void write_snapshot_vtp(const std::filesystem::path& path, const Snapshot& s, VtkFormat format) {
   validate(s, path.string());
   write_file_atomically(path, [&](std::ostream& out) {
-    write_header(out);
+    ArrayWriter w{format, {}};
+    w.header(out);
     write_time(out, s.time);
     out << fmt::format("    <Piece NumberOfPoints=\"{0}\" NumberOfVerts=\"{0}\" NumberOfLines=\"0\" "
                        "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
                        s.size());
     out << "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
-    write_scalars(out, "Int64", "id", s.id);
-    write_scalars(out, "Int32", "type", s.type);
-    write_scalars(out, "Float64", "radius", s.radius);
-    write_vectors(out, "velocity", s.velocity);
-    if (s.has_omega()) write_vectors(out, "angular_velocity", s.omega);
-    if (s.has_force()) write_vectors(out, "force", s.force);
+    w.array(out, "Int64", "id", 1, s.id);
+    w.array(out, "Int32", "type", 1, s.type);
+    w.array(out, "Float64", "radius", 1, s.radius);
+    w.vectors(out, "velocity", s.velocity);
+    if (s.has_omega()) w.vectors(out, "angular_velocity", s.omega);
+    if (s.has_force()) w.vectors(out, "force", s.force);
     out << "      </PointData>\n";
-    write_points(out, s.position);
+    w.points(out, s.position);
     std::vector<std::int64_t> verts(s.size());
     for (std::size_t i = 0; i < verts.size(); ++i) verts[i] = static_cast<std::int64_t>(i);
-    write_cells(out, "Verts", verts, 1);
-    write_footer(out);
+    w.cells(out, "Verts", verts, 1);
+    w.footer(out);
   });
 }
 
-void write_mesh_vtp(const std::filesystem::path& path, const TriangleMeshView& mesh, double time) {
+void write_mesh_vtp(const std::filesystem::path& path, const TriangleMeshView& mesh, double time, VtkFormat format) {
   std::vector<std::int64_t> connectivity;
   connectivity.reserve(mesh.triangles.size() * 3);
   for (const auto& t : mesh.triangles) {
@@ -222,14 +304,15 @@ void write_mesh_vtp(const std::filesystem::path& path, const TriangleMeshView& m
     }
   }
   write_file_atomically(path, [&](std::ostream& out) {
-    write_header(out);
+    ArrayWriter w{format, {}};
+    w.header(out);
     write_time(out, time);
     out << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" "
                        "NumberOfStrips=\"0\" NumberOfPolys=\"{}\">\n",
                        mesh.vertices.size(), mesh.triangles.size());
-    write_points(out, mesh.vertices);
-    write_cells(out, "Polys", connectivity, 3);
-    write_footer(out);
+    w.points(out, mesh.vertices);
+    w.cells(out, "Polys", connectivity, 3);
+    w.footer(out);
   });
 }
 
@@ -246,7 +329,30 @@ void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& e
 }
 
 Snapshot read_snapshot_vtp(const std::filesystem::path& path) {
-  const auto root = xml::parse_file(path.string());
+  std::string content;
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error("cannot open '" + path.string() + "'");
+    content.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  vtk_appended::Split split;
+  try {
+    split = vtk_appended::split(content);
+  } catch (const Error& e) {
+    throw Error(path.string() + ": " + e.what());
+  }
+  const auto root = xml::parse(split.xml, path.string());
+  AppendedBlock block{std::move(split.appended), root->attribute("compressor").has_value()};
+  if (block.compressed && root->attribute("compressor").value_or("") != "vtkZLibDataCompressor")
+    fail_at(path, root->line, "compressor '" + *root->attribute("compressor") + "': only vtkZLibDataCompressor is supported");
+  if (root->attribute("header_type").value_or("UInt32") != "UInt64" && !block.data.empty())
+    fail_at(path, root->line, "appended data needs header_type=\"UInt64\" (grancal's and ParaView's default)");
+  if (root->attribute("byte_order").value_or("LittleEndian") != "LittleEndian" || !vtk_appended::host_is_little_endian())
+    fail_at(path, root->line, "only little-endian files are read, on little-endian hosts");
+  struct Guard {
+    explicit Guard(const AppendedBlock* b) { current_appended = b; }
+    ~Guard() { current_appended = nullptr; }
+  } guard(block.data.empty() ? nullptr : &block);
   const xml::Element& piece = polydata_piece(path, *root);
   const std::size_t n = parse_count(path, piece, "NumberOfPoints");
   const xml::Element& points = require_child(path, piece, "Points");

@@ -24,7 +24,8 @@ double TimestepReport::recommended_dt() const { return std::min(0.2 * rayleigh_t
 
 std::string TimestepReport::describe() const {
   return fmt::format("timestep {:.3g} s = {:.1f}% of the Rayleigh time {:.3g} s; Hertz contact time {:.3g} s at {:.3g} m/s "
-                     "= {:.1f} steps per contact (recommended dt {:.3g} s)",
+                     "= {:.1f} steps per contact (at least 10 required; 20% of Rayleigh and 50 per contact, "
+                     "dt {:.3g} s, recommended for accuracy)",
                      dt, 100.0 * dt_over_rayleigh(), rayleigh_time, contact_time, impact_speed, steps_per_contact(),
                      recommended_dt());
 }

@@ -198,8 +198,9 @@ struct GravitySpec {
 struct OutputSpec {
   double vtk_interval_s = 0.0;     // 0 = no VTK snapshots
   double series_interval_s = 0.01; // time series (energy, torque, ...); 0 = off
-  double angle_interval_s = 0.01;  // sampling of the dynamic angle of repose
+  double angle_interval_s = 0.01;  // sampling of the line-fit angle (angle.csv)
   bool images = false;
+  bool vtk_ascii = false;          // vtk_format = "ascii"; default "binary" (appended, zlib)
   Where where;
   bool operator==(const OutputSpec&) const = default;
 };

@@ -96,6 +96,7 @@ OutputSpec read_output(TableReader& root) {
   o.series_interval_s = t.number_or("series_interval_s", o.series_interval_s, non_negative);
   o.angle_interval_s = t.number_or("angle_interval_s", o.angle_interval_s, positive);
   o.images = t.boolean_or("images", o.images);
+  o.vtk_ascii = t.choice_or("vtk_format", {"binary", "ascii"}, 0) == 1;
   t.finish();
   return o;
 }

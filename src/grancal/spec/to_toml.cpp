@@ -183,6 +183,7 @@ void write_outputs(Writer& w, const OutputSpec& o, const EarlyStopSpec& e) {
   w.key("series_interval_s", number(o.series_interval_s));
   w.key("angle_interval_s", number(o.angle_interval_s));
   w.key("images", boolean(o.images));
+  w.key("vtk_format", toml_string(o.vtk_ascii ? "ascii" : "binary"));
   if (!e.enabled) return;
   w.table("early_stop");
   w.key("standard_error_deg", number(e.standard_error_deg));

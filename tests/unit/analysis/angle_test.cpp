@@ -89,7 +89,7 @@ TEST(Angle, SShapedSurfaceUpperAndLowerAngles) {
   measured_angle(spec, nullptr, &m);
   EXPECT_NEAR(m.lower_deg, 32.0, 1.0);
   EXPECT_NEAR(m.upper_deg, 38.0, 1.0);
-  EXPECT_NEAR(m.dynamic_deg, 35.0, 1.0);
+  EXPECT_NEAR(m.upper_lower_mean_deg, 35.0, 1.0);
   EXPECT_GT(m.s_shape_deg, 3.0);
   std::printf("[ info ] S surface: lower %.3f upper %.3f middle %.3f\n", m.lower_deg, m.upper_deg, m.middle_deg);
 }

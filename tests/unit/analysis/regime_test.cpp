@@ -53,14 +53,16 @@ TEST(Regime, SolidBodyRotationIsNotCascading) {
   cfg.rpm = 5;
   BedSpec spec;
   FlowAnalyzer analyzer(testing::geometry_of(spec), cfg);
-  for (int k = 0; k < 6; ++k) analyzer.add(solid_body_bed(30 + 1.0 * k, cfg.rpm, 0.033 * k));
+  // 12 snapshots at one angle: enough for a regime (headline min_samples = 10), too few to test steady
+  for (int k = 0; k < 12; ++k) analyzer.add(solid_body_bed(32, cfg.rpm, 0.033 * k));
   const FlowSummary s = analyzer.summary();
   EXPECT_NEAR(s.features.snapshot.wall_slip, 0.0, 0.05);
   EXPECT_LT(s.features.snapshot.flowing_share, 0.01);
   EXPECT_DOUBLE_EQ(s.features.resting_share, 1.0);  // at rest in the drum's frame in every snapshot
   EXPECT_NE(s.regime, Regime::cascading);
   EXPECT_EQ(s.regime, Regime::slumping);
-  EXPECT_FALSE(s.status.steady);  // the angle keeps rising
+  EXPECT_FALSE(s.headline.steady);  // 12 samples: fewer than the steady test's 20
+  EXPECT_EQ(s.headline.rule, WindowRule::after_rise);
   EXPECT_TRUE(std::isnan(s.first_avalanche_s));
 
   // mean speed of a solid body: mean of w r over the particles inside the drum
@@ -78,6 +80,20 @@ TEST(Regime, SolidBodyRotationIsNotCascading) {
   EXPECT_GT(inside, 100u);
   FlowAnalyzer one(testing::geometry_of(spec), cfg);
   EXPECT_NEAR(one.add(last).features.mean_speed, expected, 1e-12 * expected);
+}
+
+// Three snapshots cannot name a regime: the summary says so instead of guessing one.
+TEST(Regime, TooFewSnapshotsAreInsufficientData) {
+  FlowSettings cfg;
+  cfg.rpm = 5;
+  BedSpec spec;
+  FlowAnalyzer analyzer(testing::geometry_of(spec), cfg);
+  for (int k = 0; k < 3; ++k) analyzer.add(solid_body_bed(32, cfg.rpm, 0.1 * k));
+  const FlowSummary s = analyzer.summary();
+  EXPECT_EQ(s.regime, Regime::insufficient_data);
+  EXPECT_EQ(to_string(s.regime), "insufficient data");
+  EXPECT_EQ(s.headline.rule, WindowRule::insufficient_data);
+  EXPECT_FALSE(analyzer.steady());
 }
 
 TEST(Regime, SlumpingAngleSeriesIsSlumping) {

@@ -55,11 +55,11 @@ TEST(DrumRun, TinyCaseEndToEnd) {
   EXPECT_NEAR(j.at("froude").get<double>(), s.froude, 1e-12);
   ASSERT_TRUE(j.at("angle_deg").is_object());
   // one angle sample per 0.01 s of the 0.3 s rotation: 30 (+- 1 at the ends)
-  EXPECT_NEAR(j["angle_deg"].at("all_samples").get<double>(), 30.0, 1.0);
+  EXPECT_NEAR(j.at("samples_total").get<double>(), 30.0, 1.0);
   const double angle = j["angle_deg"].at("mean").get<double>();
   EXPECT_GT(angle, 5.0);  // a rolling bed at mu = 0.5: a clearly inclined surface
   EXPECT_LT(angle, 70.0);
-  for (const char* f : {"series.csv", "case.toml", "snapshot.png", "run.pvd", "vtk/walls_0.vtp", "vtk/particles_00000.vtp"})
+  for (const char* f : {"series.csv", "angle.csv", "case.toml", "snapshot.png", "run.pvd", "vtk/walls_0_00000.vtp", "vtk/walls_0_00002.vtp", "angle.png", "vtk/particles_00000.vtp"})
     EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "checkpoint.bin"));  // removed when the run completes
   // series: a header and one row per 0.01 s
@@ -109,24 +109,26 @@ TEST(DrumRun, ResumeEqualsUninterrupted) {
   ASSERT_FALSE(second.interrupted);
 
   const auto a = read_json(whole.path() / "summary.json"), b = read_json(second.summary);
-  for (const char* key : {"particles", "lost_particles", "fill_fraction", "simulated_s", "settle_s", "mean_drive_torque_nm"})
+  for (const char* key : {"particles", "lost_particles", "fill_fraction", "simulated_s", "settle_s", "mean_drive_torque_N_m"})
     EXPECT_EQ(a.at(key), b.at(key)) << key;
   EXPECT_EQ(a.at("angle_deg"), b.at("angle_deg"));  // mean, std, stderr, upper, lower, samples: bit for bit
+  EXPECT_EQ(a.at("window"), b.at("window"));
+  EXPECT_EQ(file_text(whole.path() / "angle.csv"), file_text(parts.path() / "angle.csv"));
   EXPECT_EQ(file_text(whole.path() / "series.csv"), file_text(parts.path() / "series.csv"));
   EXPECT_EQ(file_text(whole.path() / "run.pvd"), file_text(parts.path() / "run.pvd"));
   EXPECT_EQ(file_text(whole.path() / "vtk/particles_00005.vtp"), file_text(parts.path() / "vtk/particles_00005.vtp"));
 }
 
 TEST(DrumRun, ResumeRefusesAnotherCase) {
-  const DrumSetup s = small_setup();
+  const DrumSetup s = small_setup({"output.vtk_interval_s=0.1"});
   TempDir dir("other");
   {
-    StopWhenFileAppears stopper(dir.path() / "vtk" / "walls_0.vtp");  // written when rotation starts
+    StopWhenFileAppears stopper(dir.path() / "vtk" / "particles_00000.vtp");  // written when rotation starts
     ASSERT_TRUE(run_drum(s, quiet_options(dir.path())).interrupted);
   }
   RunOptions again = quiet_options(dir.path());
   again.resume = true;
-  EXPECT_THROW(run_drum(small_setup({"materials.pair.particle.particle.mu=0.6"}), again), Error);
+  EXPECT_THROW(run_drum(small_setup({"output.vtk_interval_s=0.1", "materials.pair.particle.particle.mu=0.6"}), again), Error);
 }
 
 TEST(DrumRun, SettleOnlyThenFromBed) {

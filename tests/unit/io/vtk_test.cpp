@@ -1,5 +1,7 @@
 #include "grancal/io/vtk.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <sstream>
@@ -35,13 +37,15 @@ std::string read_all(const std::filesystem::path& p) {
   return ss.str();
 }
 
-TEST(Vtk, SnapshotRoundTripsExactly) {
+class VtkFormats : public ::testing::TestWithParam<VtkFormat> {};
+
+TEST_P(VtkFormats, SnapshotRoundTripsExactly) {
   testing::TempDir dir("vtk_rt");
   const Snapshot s = sample(true);
   const auto path = dir.path() / "p.vtp";
-  write_snapshot_vtp(path, s);
+  write_snapshot_vtp(path, s, GetParam());
   const Snapshot r = read_snapshot_vtp(path);
-  // %.17g printing round-trips IEEE doubles exactly.
+  // %.17g printing round-trips IEEE doubles exactly; binary holds the bytes themselves.
   EXPECT_EQ(r.time, s.time);
   EXPECT_EQ(r.id, s.id);
   EXPECT_EQ(r.type, s.type);
@@ -56,6 +60,51 @@ TEST(Vtk, SnapshotRoundTripsExactly) {
   const std::string text = read_all(path);
   EXPECT_NE(text.find("Name=\"angular_velocity\""), std::string::npos);
   EXPECT_NE(text.find("<Verts>"), std::string::npos);
+  EXPECT_EQ(text.find("format=\"appended\"") != std::string::npos, GetParam() == VtkFormat::binary);
+}
+
+INSTANTIATE_TEST_SUITE_P(Vtk, VtkFormats, ::testing::Values(VtkFormat::binary, VtkFormat::ascii));
+
+// More than one 32 KiB compression block per array (5000 points x 24 bytes = 117 kB), and
+// the binary file much smaller than the ASCII one.
+TEST(Vtk, LargeBinarySnapshotSpansBlocksAndIsSmaller) {
+  testing::TempDir dir("vtk_big");
+  Snapshot s;
+  for (int i = 0; i < 5000; ++i) {
+    s.id.push_back(i);
+    s.type.push_back(1);
+    s.position.push_back({1e-3 * std::sin(0.1 * i), 1e-3 * (i % 17), 2e-4 * std::cos(0.37 * i)});
+    s.velocity.push_back({0.01 * std::cos(i), 0, 0.02 * std::sin(i)});
+    s.radius.push_back(5e-4);
+  }
+  write_snapshot_vtp(dir.path() / "b.vtp", s, VtkFormat::binary);
+  write_snapshot_vtp(dir.path() / "a.vtp", s, VtkFormat::ascii);
+  const Snapshot r = read_snapshot_vtp(dir.path() / "b.vtp");
+  ASSERT_EQ(r.size(), s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    ASSERT_EQ(r.position[i], s.position[i]) << i;
+    ASSERT_EQ(r.velocity[i], s.velocity[i]) << i;
+  }
+  const auto binary = std::filesystem::file_size(dir.path() / "b.vtp"), ascii = std::filesystem::file_size(dir.path() / "a.vtp");
+  std::printf("[ info ] 5000 particles: binary %ju bytes, ascii %ju bytes (%.1fx)\n", static_cast<std::uintmax_t>(binary),
+              static_cast<std::uintmax_t>(ascii), static_cast<double>(ascii) / static_cast<double>(binary));
+  EXPECT_LT(binary, ascii / 2);
+}
+
+TEST(Vtk, CorruptCompressedDataIsAnError) {
+  testing::TempDir dir("vtk_corrupt");
+  const auto good = dir.path() / "p.vtp";
+  write_snapshot_vtp(good, sample(true), VtkFormat::binary);
+  std::string bytes = read_all(good);
+  const std::size_t data = bytes.find("   _");
+  ASSERT_NE(data, std::string::npos);
+  // the first array's first compressed block starts after its 4-word header
+  for (std::size_t k = data + 4 + 32 + 2; k < data + 4 + 32 + 12; ++k) bytes[k] = static_cast<char>(bytes[k] ^ 0x5a);
+  const auto bad = dir.write("bad.vtp", bytes);
+  EXPECT_THROW(read_snapshot_vtp(bad), Error);
+  std::string truncated = read_all(good);
+  truncated.resize(data + 40);
+  EXPECT_THROW(read_snapshot_vtp(dir.write("short.vtp", truncated)), Error);
 }
 
 TEST(Vtk, OptionalArraysStayAbsent) {

@@ -1,0 +1,31 @@
+// The dry run's arithmetic: steps from the case's times and timestep, particle-steps from the
+// particle counts, wall time = particle-steps / the rate it measured.
+#include "grancal/drum/dry_run.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+
+#include "drum_test_util.hpp"
+
+namespace grancal::drum {
+namespace {
+
+TEST(DryRun, StepsParticleStepsAndWallTime) {
+  const DrumSetup s = testing::small_setup();
+  const RunEstimate e = estimate_run(s, false, false, 1, 0.2);
+  const double dt = s.timestep.dt;
+  EXPECT_EQ(e.placed, s.particle_count);
+  EXPECT_DOUBLE_EQ(e.settle_steps, std::ceil((s.spec.settling.max_time_s + (s.level_to_target ? 0.02 : 0.0)) / dt));
+  EXPECT_DOUBLE_EQ(e.rotate_steps, std::ceil(s.rotation_time / dt));
+  EXPECT_DOUBLE_EQ(e.particle_steps, e.settle_steps * static_cast<double>(e.placed) +
+                                         e.rotate_steps * static_cast<double>(e.rotating));
+  EXPECT_GT(e.rate, 0.0);
+  EXPECT_NEAR(e.wall_s, e.particle_steps / e.rate, 1e-9 * e.wall_s);
+  EXPECT_EQ(e.threads, 1);
+  // from a bed: no settling; settle only: no rotation
+  EXPECT_EQ(estimate_run(s, true, false, 1, 0.05).settle_steps, 0.0);
+  EXPECT_EQ(estimate_run(s, false, true, 1, 0.05).rotate_steps, 0.0);
+}
+
+}  // namespace
+}  // namespace grancal::drum
