@@ -1,13 +1,68 @@
 // `grancal calibrate CAMPAIGN --out DIR [--resume]`: runs a friction calibration campaign
 // (design of experiments over drum runs) and writes its answer. Under `mpirun -np N` rank 0
 // coordinates and the other ranks run the jobs.
+#include <cstdio>
 #include <cstdlib>
+#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "grancal/campaign/calibrate.hpp"
+#include "grancal/campaign/campaign_spec.hpp"
+#include "grancal/campaign/point_source.hpp"
 #include "grancal/core/log.hpp"
+#include "grancal/drum/dry_run.hpp"
+#include "grancal/spec/case.hpp"
 
 namespace grancal::cli {
+
+namespace {
+
+// The campaign's work without running it: parameter sets x (one settled fill per set when
+// beds are reused, else one per run) + one rotation per speed, each from the base case with
+// the first set's parameters; the engine rate measured on the base case's fill.
+void dry_run(const campaign::CalibrateOptions& o) {
+  const campaign::CampaignSpec spec = campaign::load_campaign(o.campaign);
+  const int sets = campaign::make_point_source(spec)->planned();
+  std::printf("%s", fmt::format("dry run of campaign '{}' (nothing simulated, nothing written): {} parameter sets x {} speeds = "
+                                "{} runs at most\n",
+                                spec.name, sets, spec.conditions.size(), sets * static_cast<int>(spec.conditions.size())).c_str());
+  if (spec.experiment.kind == campaign::ExperimentKind::synthetic || !spec.base_case) {
+    std::printf("  synthetic experiment: no DEM work\n");
+    return;
+  }
+  std::vector<std::string> first;
+  const std::vector<campaign::ParameterSet> design =
+      spec.design.kind == campaign::DesignKind::surrogate ? std::vector<campaign::ParameterSet>{} : campaign::fixed_design(spec);
+  for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
+    const double v = design.empty() ? 0.5 * (spec.parameters[i].lo + spec.parameters[i].hi) : design.front().values[i];
+    first.push_back(spec.parameters[i].key + "=" + fmt::format("{}", v));
+    for (const std::string& k : spec.parameters[i].tied) first.push_back(k + "=" + fmt::format("{}", v));
+  }
+  double settle = 0, rotate = 0, rate = 0;
+  for (const campaign::Condition& c : spec.conditions) {
+    std::vector<std::string> overrides = first;
+    overrides.push_back(spec.experiment.speed_key + "=" + fmt::format("{}", c.rpm));
+    const drum::DrumSetup setup = drum::make_setup(spec::load_case(*spec.base_case, overrides));
+    const bool measure = rate == 0;
+    const drum::RunEstimate e = drum::estimate_run(setup, false, false, o.threads_per_run, measure ? 2.0 : 0.0);
+    if (measure) rate = e.rate;
+    settle = e.settle_steps * static_cast<double>(e.placed);
+    rotate += e.rotate_steps * static_cast<double>(e.rotating);
+  }
+  const double per_set = (spec.experiment.reuse_beds ? settle : settle * static_cast<double>(spec.conditions.size())) + rotate;
+  const double total = per_set * sets;
+  const double wall = rate > 0 ? total / rate : 0;
+  std::printf("%s", fmt::format("  per parameter set: at most {:.4g} particle-steps (settling {} ; rotation at every speed "
+                                "{:.4g})\n  campaign: at most {:.4g} particle-steps\n"
+                                "  engine rate measured on the base case's placed fill: {:.3g} particle-steps/s per run\n"
+                                "  estimated: at most {:.0f} s ({:.1f} h) of one run's cores; divide by the runs at once "
+                                "(--jobs) for the wall time\n",
+                                per_set, spec.experiment.reuse_beds ? fmt::format("{:.4g} once", settle)
+                                                                    : fmt::format("{:.4g} per run", settle),
+                                rotate, total, rate, wall, wall / 3600).c_str());
+}
+
+}  // namespace
 
 void add_calibrate_command(CLI::App& app) {
   auto opts = std::make_shared<campaign::CalibrateOptions>();
@@ -24,8 +79,15 @@ void add_calibrate_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--no-answer", [opts](std::int64_t) { opts->analyse = false; }, "Only run; do not analyse the results");
   sub->add_flag("--quiet,-q", *quiet, "Print warnings and the answer only");
-  sub->callback([opts, quiet] {
+  auto dry = std::make_shared<bool>(false);
+  sub->add_flag("--dry-run", *dry,
+                "print the runs, their particle-steps and the time they take at the engine rate measured here, then stop");
+  sub->callback([opts, quiet, dry] {
     if (*quiet) log::set_level(log::Level::warn);
+    if (*dry) {
+      dry_run(*opts);
+      return;
+    }
     const int rc = campaign::calibrate(*opts);
     if (rc != 0) std::exit(rc);
   });

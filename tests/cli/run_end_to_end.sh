@@ -70,10 +70,29 @@ set +e
 "$grancal" analyze "$work/out" --from-time 99 >/dev/null 2>"$work/elog"; rc=$?
 set -e
 [ "$rc" -eq 2 ] && grep -q "from-time" "$work/elog" || { cat "$work/elog"; echo "FAIL: --from-time past the end gave rc $rc"; exit 1; }
+# paraview.py: rewritten by grancal paraview, valid Python, naming collections that VTK reads
+"$grancal" paraview "$work/out" --no-open >"$work/pv.log" 2>&1 || { cat "$work/pv.log"; echo "FAIL: grancal paraview"; exit 1; }
+"$py" - "$work/out" <<'PY'
+import os, py_compile, sys
+import xml.etree.ElementTree as ET
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+run = sys.argv[1]
+py_compile.compile(os.path.join(run, "paraview.py"), doraise=True)
+for name in ("particles.pvd", "walls.pvd"):
+    entries = ET.parse(os.path.join(run, "vtk", name)).getroot().findall("./Collection/DataSet")
+    assert len(entries) >= 2, (name, len(entries))
+    for e in entries:
+        r = vtkXMLPolyDataReader(); r.SetFileName(os.path.join(run, "vtk", e.get("file"))); r.Update()
+        assert r.GetOutput().GetNumberOfPoints() > 0, e.get("file")
+PY
 # a run folder with neither an angle series nor frames: say what is missing
 mkdir "$work/empty"
 set +e
 "$grancal" analyze "$work/empty" --radius 0.01 >/dev/null 2>"$work/elog"; rc=$?
 set -e
 [ "$rc" -ne 0 ] && grep -q "angle_interval_s" "$work/elog" || { cat "$work/elog"; echo "FAIL: empty run folder gave rc $rc"; exit 1; }
+set +e
+"$grancal" paraview "$work/empty" --no-open >/dev/null 2>"$work/elog"; rc=$?
+set -e
+[ "$rc" -ne 0 ] && grep -q "case.toml" "$work/elog" || { cat "$work/elog"; echo "FAIL: paraview of an empty folder gave rc $rc"; exit 1; }
 echo "PASS: run wrote summary, series, VTK and snapshot; analyze agrees with the summary; --series, --from-time, --frames"
