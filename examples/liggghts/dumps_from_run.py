@@ -43,7 +43,8 @@ def write_dump(path, step, poly):
         for i in range(n):
             x, v = poly.GetPoint(i), vel.GetTuple3(i)
             w = omega.GetTuple3(i) if omega is not None else (0.0, 0.0, 0.0)
-            f.write(f"{int(ids.GetValue(i)) + 1} {int(types.GetValue(i))} {x[0]:.9g} {x[1]:.9g} {x[2]:.9g} "
+            # grancal ids and types count from 0, LIGGGHTS ones from 1
+            f.write(f"{int(ids.GetValue(i)) + 1} {int(types.GetValue(i)) + 1} {x[0]:.9g} {x[1]:.9g} {x[2]:.9g} "
                     f"{v[0]:.9g} {v[1]:.9g} {v[2]:.9g} {w[0]:.9g} {w[1]:.9g} {w[2]:.9g} {radius.GetValue(i):.9g}\n")
 
 

@@ -85,6 +85,22 @@ for name in ("particles.pvd", "walls.pvd"):
         r = vtkXMLPolyDataReader(); r.SetFileName(os.path.join(run, "vtk", e.get("file"))); r.Update()
         assert r.GetOutput().GetNumberOfPoints() > 0, e.get("file")
 PY
+# the README tour's LIGGGHTS stand-ins: dumps from the run's frames, a run from the first as a
+# LIGGGHTS bed, analyze of the dumps
+"$py" "$root/examples/liggghts/dumps_from_run.py" "$work/out" "$work/post" >"$work/dumps.log" 2>&1 || {
+  cat "$work/dumps.log"; echo "FAIL: dumps_from_run.py"; exit 1; }
+"$grancal" run "$root/tests/cli/run/tiny.toml" --from-bed "$work/post/dump.settled" --out "$work/lig" --threads 2 --quiet \
+  --set rotation.duration_s=0.02 >"$work/lig.log" 2>&1 || { cat "$work/lig.log"; echo "FAIL: --from-bed a dump"; exit 1; }
+"$grancal" analyze "$work"/post/main.dump.* --case "$root/tests/cli/run/tiny.toml" --dt 1e-6 --json >"$work/dumps.json" 2>>"$work/alog" || {
+  cat "$work/alog"; echo "FAIL: analyze of the dumps"; exit 1; }
+python3 - "$work/out/summary.json" "$work/lig/summary.json" "$work/dumps.json" "$work/frames.json" <<'PY'
+import json, sys
+run, lig, dumps, frames = (json.load(open(p)) for p in sys.argv[1:5])
+assert lig["particles"] == run["particles"], (lig["particles"], run["particles"])
+assert dumps["samples_total"] == frames["samples_total"], (dumps["samples_total"], frames["samples_total"])
+# the same snapshots measured from the dumps (9 digits) and from the VTK frames
+assert abs(dumps["angle_deg"]["mean"] - frames["angle_deg"]["mean"]) < 1e-3, (dumps["angle_deg"], frames["angle_deg"])
+PY
 # a run folder with neither an angle series nor frames: say what is missing
 mkdir "$work/empty"
 set +e
