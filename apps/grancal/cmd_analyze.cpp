@@ -272,7 +272,8 @@ void run_analyze(const AnalyzeOptions& o) {
     analysis::ImageSettings img;
     img.colour_by = o.colour_by == "type" ? analysis::ColourBy::type : analysis::ColourBy::speed;
     if (cfg.rpm > 0) img.labels.rpm = cfg.rpm;
-    img.labels.title = fs::path(src.path).filename().string();
+    const std::string case_file = case_file_of(o);
+    img.labels.title = case_file.empty() ? fs::path(o.paths.front()).filename().string() : spec::load_case(case_file).info.name;
     img.labels.rotation_sense = s.features.snapshot.rotation_sense;  // as most of the window's samples show it
     // the surface of the snapshot drawn (the last one), measured afresh when the samples came from angle.csv
     analysis::FlowAnalyzer one(geometry_from(o), cfg);
