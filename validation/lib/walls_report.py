@@ -79,6 +79,8 @@ def plot(curves):
     subprocess.run(["gnuplot"], input="\n".join(lines) + "\n", text=True, check=True)
 
 
+window_rule = ("from 0.1 s after the latest first avalanche of its runs to the end (the liggghts-drum rule)"
+               if "--window-from" not in args else "from the --window-from time to the end")
 fill = open(os.path.join(out, "fill_source")).read().strip()
 fill = os.path.relpath(fill, repo) if fill.startswith(repo + os.sep) else fill
 first = os.path.join(runs_dir, f"{points[0]}_{walls[0]}", "summary.json")
@@ -92,8 +94,7 @@ The thesis's sugar drum (`validation/cases/sugar-drum-liggghts.toml`, {particles
 analytic cylinder and end discs (`sugar-drum-liggghts-analytic.toml`), or make_meshes.py's
 Drum.stl (side and back disc, turning) and Glass.stl (front plate, static) with N segments
 around, the files LIGGGHTS reads. mu is the sliding friction of particles and walls, mu_r the
-rolling friction between particles (none at the walls). Per point one window, from 0.1 s after
-the latest first avalanche of its runs to the end (the liggghts-drum rule): the angle is the
+rolling friction between particles (none at the walls). Per point one window, {window_rule}: the angle is the
 mean of its samples (every 0.01 s) +- the standard error of {BATCHES} batch means, the wall slip
 (0 carried by the wall, 1 at rest) and the mean particle speed are window means, the regime is
 `grancal analyze --from-time`'s. "facet warning": whether the run warned that the facets grip
