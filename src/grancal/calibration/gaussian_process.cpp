@@ -210,6 +210,24 @@ GpPrediction GaussianProcess::predict(const Eigen::VectorXd& x) const {
   return {y_mean_ + y_scale_ * k_star.dot(alpha_), var * y_scale_ * y_scale_};
 }
 
+GaussianProcess::Joint GaussianProcess::predict_joint(const Eigen::MatrixXd& Xs) const {
+  if (!fitted()) throw Error("GaussianProcess::predict called before fit");
+  const Eigen::Index m = Xs.rows(), n = x_.rows();
+  Eigen::MatrixXd k_star(n, m);
+  for (Eigen::Index j = 0; j < m; ++j) k_star.col(j) = cross_covariance(Xs.row(j).transpose());
+  const Eigen::MatrixXd v = chol_lower_.triangularView<Eigen::Lower>().solve(k_star);
+  Joint out;
+  out.mean = (k_star.transpose() * alpha_).array() * y_scale_ + y_mean_;
+  Eigen::MatrixXd prior(m, m);
+  for (Eigen::Index j = 0; j < m; ++j)
+    for (Eigen::Index i = 0; i < m; ++i)
+      prior(i, j) = covariance(Xs.row(i).transpose(), Xs.row(j).transpose());
+  // R&W eq. 2.24: cov(f*) = K(X*, X*) - V^T V, V = L^-1 K(X, X*)
+  out.covariance = prior - v.transpose() * v * (y_scale_ * y_scale_);
+  for (Eigen::Index i = 0; i < m; ++i) out.covariance(i, i) = std::max(0.0, out.covariance(i, i));
+  return out;
+}
+
 std::vector<GpPrediction> GaussianProcess::leave_one_out() const {
   if (!fitted()) throw Error("GaussianProcess::leave_one_out called before fit");
   const Eigen::Index n = x_.rows();

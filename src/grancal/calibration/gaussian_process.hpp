@@ -50,6 +50,13 @@ class GaussianProcess {  // zero-mean on standardised targets, Matern 5/2 or squ
 
   GpPrediction predict(const Eigen::VectorXd& x) const;  // R&W eqs. 2.25-2.26
   double predict_mean(const Eigen::VectorXd& x) const;   // mean only, O(n)
+  // Joint prediction at the rows of Xs (m x d): the mean vector and the m x m covariance of
+  // the latent function (R&W eqs. 2.23-2.24), e.g. one parameter set at several drum speeds.
+  struct Joint {
+    Eigen::VectorXd mean;
+    Eigen::MatrixXd covariance;
+  };
+  Joint predict_joint(const Eigen::MatrixXd& Xs) const;
 
   // Closed-form leave-one-out predictions of each training target (R&W eq. 5.12); the
   // variance here includes that point's observation noise.

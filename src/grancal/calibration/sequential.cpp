@@ -1,0 +1,189 @@
+#include "grancal/calibration/sequential.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "grancal/calibration/design.hpp"
+#include "grancal/core/error.hpp"
+#include "grancal/core/log.hpp"
+
+namespace grancal::calibration {
+namespace {
+
+bool same_point(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (std::fabs(a[k] - b[k]) > 1e-9 * std::max({1.0, std::fabs(a[k]), std::fabs(b[k])})) return false;
+  return true;
+}
+
+double overlap(const std::vector<bool>& a, const std::vector<bool>& b) {
+  if (a.size() != b.size()) return 0.0;
+  std::size_t both = 0, either = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    both += a[i] && b[i] ? 1 : 0;
+    either += a[i] || b[i] ? 1 : 0;
+  }
+  return either == 0 ? 1.0 : static_cast<double>(both) / static_cast<double>(either);
+}
+
+}  // namespace
+
+SequentialDesign::SequentialDesign(SequentialProblem problem, SequentialOptions options)
+    : problem_(std::move(problem)), options_(options) {
+  if (problem_.bounds.empty()) throw ParameterError("sequential design", "needs at least one parameter");
+  if (options_.initial_points < 2) throw ParameterError("sequential design initial_points", options_.initial_points, "at least 2");
+  if (options_.budget < options_.initial_points)
+    throw ParameterError("sequential design budget",
+                         fmt::format("{} parameter sets is smaller than the start design's {}", options_.budget, options_.initial_points));
+  if (options_.batch < 1) throw ParameterError("sequential design batch", options_.batch, "at least 1");
+  if (problem_.measurements.empty()) throw ParameterError("sequential design", "needs at least one measurement");
+  std::vector<Factor> factors;
+  for (std::size_t k = 0; k < problem_.bounds.size(); ++k)
+    factors.push_back({problem_.names.at(k), {}, problem_.bounds[k].first, problem_.bounds[k].second});
+  for (const DesignPoint& p : latin_hypercube(factors, options_.initial_points, options_.seed)) start_.push_back(p.values);
+}
+
+void SequentialDesign::set_batch(int batch) { options_.batch = std::max(1, batch); }
+
+std::vector<double> SequentialDesign::to_unit(const std::vector<double>& x) const {
+  std::vector<double> u(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k)
+    u[k] = (x[k] - problem_.bounds[k].first) / (problem_.bounds[k].second - problem_.bounds[k].first);
+  return u;
+}
+
+void SequentialDesign::refit() {
+  if (!stale_) return;
+  posterior_.reset();
+  stale_ = false;
+  if (values_.empty()) return;
+  surrogate_.fit(values_, problem_.observables, options_.seed + 11);
+  PosteriorOptions po;
+  po.names = problem_.names;
+  po.bounds = problem_.bounds;
+  po.grid = options_.grid;
+  po.samples = 0;
+  posterior_.emplace(surrogate_, problem_.measurements, po);
+}
+
+const Posterior* SequentialDesign::posterior() {
+  refit();
+  return posterior_ ? &*posterior_ : nullptr;
+}
+
+bool SequentialDesign::done() const {
+  if (!pending_.empty()) return false;
+  return converged_ || proposed_ >= options_.budget;
+}
+
+std::string SequentialDesign::stop_reason() const {
+  if (!done()) return "";
+  if (converged_)
+    return fmt::format("the 95 % credible region stopped moving (overlap >= {} for {} sets in a row, surrogate share of "
+                       "the variance {:.2f} <= {}) after {} parameter sets",
+                       options_.stable_overlap, options_.stable_sets, last_surrogate_share_, options_.max_surrogate_share, reported_);
+  return fmt::format("budget of {} parameter sets reached", options_.budget);
+}
+
+std::optional<std::vector<double>> SequentialDesign::next() {
+  if (converged_ || proposed_ >= options_.budget) return std::nullopt;
+  if (proposed_ < options_.initial_points) {
+    std::vector<double> x = start_[static_cast<std::size_t>(proposed_++)];
+    pending_.push_back(x);
+    return x;
+  }
+  if (reported_ < options_.initial_points) return std::nullopt;  // the start design first
+  if (static_cast<int>(pending_.size()) >= options_.batch) return std::nullopt;
+  std::vector<double> x = place();
+  ++proposed_;
+  pending_.push_back(x);
+  return x;
+}
+
+std::vector<double> SequentialDesign::place() {
+  refit();
+  if (!posterior_) {  // nothing succeeded yet: a point of a larger Latin hypercube
+    std::vector<Factor> factors;
+    for (std::size_t k = 0; k < problem_.bounds.size(); ++k)
+      factors.push_back({problem_.names[k], {}, problem_.bounds[k].first, problem_.bounds[k].second});
+    return latin_hypercube(factors, options_.budget, options_.seed + 1)[static_cast<std::size_t>(proposed_ % options_.budget)].values;
+  }
+  const Posterior& post = *posterior_;
+  std::vector<Query> queries;
+  for (const MeasuredValue& m : post.measurements()) queries.push_back({m.condition, m.observable});
+  std::vector<std::vector<double>> avoid;
+  for (const auto& p : pending_) avoid.push_back(to_unit(p));
+  const double r2 = 2 * options_.spread_radius * options_.spread_radius;
+  double best = -1;
+  std::size_t best_node = 0;
+  // the nodes holding the posterior: the 99.9 % region (the rest scores ~0 anyway)
+  const std::vector<bool> candidates = post.region(0.999);
+  for (std::size_t i = 0; i < post.nodes(); ++i) {
+    if (!candidates[i]) continue;
+    const std::vector<double> x = post.node(i);
+    const SurrogatePrediction p = surrogate_.predict(x, queries);
+    double gain = 0;
+    for (std::size_t q = 0; q < queries.size(); ++q) {
+      const double s2 = p.covariance(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(q));
+      const double u = post.measurements()[q].uncertainty;
+      gain += s2 / (s2 + u * u);
+    }
+    double a = post.node_mass()[i] * gain;
+    const std::vector<double> ux = to_unit(x);
+    for (const auto& t : avoid) {
+      double d2 = 0;
+      for (std::size_t k = 0; k < ux.size(); ++k) d2 += (ux[k] - t[k]) * (ux[k] - t[k]);
+      a *= 1 - std::exp(-d2 / r2);
+    }
+    if (a > best) best = a, best_node = i;
+  }
+  return post.node(best_node);
+}
+
+double SequentialDesign::surrogate_share(const std::vector<bool>& region) const {
+  const Posterior& post = *posterior_;
+  std::vector<Query> queries;
+  for (const MeasuredValue& m : post.measurements()) queries.push_back({m.condition, m.observable});
+  double sum = 0, mass = 0;
+  for (std::size_t i = 0; i < region.size(); ++i) {
+    if (!region[i]) continue;
+    const SurrogatePrediction p = surrogate_.predict(post.node(i), queries);
+    double share = 0;
+    for (std::size_t q = 0; q < queries.size(); ++q) {
+      const double s2 = p.covariance(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(q));
+      const double u = post.measurements()[q].uncertainty;
+      share += s2 / (s2 + u * u);
+    }
+    sum += post.node_mass()[i] * share / static_cast<double>(queries.size());
+    mass += post.node_mass()[i];
+  }
+  return mass > 0 ? sum / mass : 1.0;
+}
+
+void SequentialDesign::report(const std::vector<double>& params, const std::vector<SimulatedValue>& values) {
+  if (params.size() != problem_.bounds.size())
+    throw ParameterError("sequential design report", fmt::format("{} parameters, expected {}", params.size(), problem_.bounds.size()));
+  const auto it = std::find_if(pending_.begin(), pending_.end(), [&](const auto& p) { return same_point(p, params); });
+  const bool was_pending = it != pending_.end();
+  if (was_pending) pending_.erase(it);
+  else ++proposed_;  // a set from a resumed store
+  ++reported_;
+  values_.insert(values_.end(), values.begin(), values.end());
+  stale_ = true;
+  if (reported_ <= options_.initial_points || values.empty()) return;
+  ++sequential_reported_;
+  refit();
+  if (!posterior_) return;
+  const std::vector<bool> region = posterior_->region(0.95);
+  last_overlap_ = overlap(region, last_region_);
+  last_surrogate_share_ = surrogate_share(region);
+  const bool sure = last_surrogate_share_ <= options_.max_surrogate_share;
+  stable_ = last_overlap_ >= options_.stable_overlap && sure ? stable_ + 1 : 0;
+  last_region_ = region;
+  if (stable_ >= options_.stable_sets && sequential_reported_ >= options_.min_sequential) converged_ = true;
+}
+
+}  // namespace grancal::calibration

@@ -1,0 +1,96 @@
+#pragma once
+// Sequential design for calibration: a small maximin Latin hypercube first, then parameter
+// sets placed where they most change the posterior, until its 95 % credible region stops
+// moving or a budget is spent.
+//
+// Placement. With the surrogate and posterior of the runs so far (posterior.hpp), each grid
+// node theta scores
+//   a(theta) = P(theta) * sum_q s_q^2(theta) / (s_q^2(theta) + u_q^2) * prod_j (1 - exp(-|theta - t_j|^2 / (2 r^2)))
+// P the node's posterior mass, s_q^2 the surrogate's variance of measurement q there (large
+// where no run is near, and across a slipping onset the classifier is unsure of), u_q the
+// measurement uncertainty; the product keeps a set away from the sets already handed out and
+// not yet finished (t_j, in the unit cube, r = 0.1), so a batch spreads out. Runs go where the
+// posterior has mass AND the surrogate is unsure, which is what moves the posterior.
+// Stopping. After every finished set past the start design the 95 % region (a set of grid
+// nodes) is compared with the previous one; the design has converged when their overlap
+// (intersection over union) is >= stable_overlap for stable_sets sets in a row, the
+// surrogate's share of the variance inside the region, mean of s^2 / (s^2 + u^2) weighted by
+// posterior mass, is <= max_surrogate_share each time (the region is set by the measurements,
+// not by what the runs have not yet explored), and at least min_sequential sets were placed. A budget (parameter sets, start design included) ends it
+// in any case.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "grancal/calibration/posterior.hpp"
+#include "grancal/calibration/surrogate.hpp"
+
+namespace grancal::calibration {
+
+struct SequentialOptions {
+  int initial_points = 6;      // maximin Latin hypercube
+  int budget = 30;             // parameter sets in all
+  int batch = 1;               // sets in flight at once (fill the workers)
+  double stable_overlap = 0.9;
+  int stable_sets = 3;
+  int min_sequential = 4;
+  std::uint64_t seed = 1;
+  int grid = 41;
+  double spread_radius = 0.1;  // r, unit cube
+  double max_surrogate_share = 0.2;  // see "Stopping"
+};
+
+struct SequentialProblem {
+  std::vector<std::string> names;
+  std::vector<std::pair<double, double>> bounds;
+  std::vector<MeasuredValue> measurements;
+  int observables = 1;
+};
+
+class SequentialDesign {
+ public:
+  // Throws ParameterError for budget < initial_points, initial_points < 2, batch < 1.
+  SequentialDesign(SequentialProblem problem, SequentialOptions options);
+  SequentialDesign(const SequentialDesign&) = delete;  // the posterior refers to the surrogate member
+  SequentialDesign& operator=(const SequentialDesign&) = delete;
+
+  // The next set to run, or nullopt: wait (the start design is not finished, or batch sets
+  // are in flight), or done().
+  std::optional<std::vector<double>> next();
+  // A finished set: its simulated values (any number; none if every run failed). A set that
+  // did not come from next() (a resumed store) is welcome too.
+  void report(const std::vector<double>& params, const std::vector<SimulatedValue>& values);
+  bool done() const;
+  std::string stop_reason() const;  // "" while running
+  int proposed() const { return proposed_; }
+  int reported() const { return reported_; }
+  int pending() const { return static_cast<int>(pending_.size()); }
+  void set_batch(int batch);
+  double last_overlap() const { return last_overlap_; }
+  double last_surrogate_share() const { return last_surrogate_share_; }
+  // The posterior of the sets reported so far (fitted on demand); nullopt before any value.
+  const Posterior* posterior();
+
+ private:
+  void refit();
+  std::vector<double> place();
+  std::vector<double> to_unit(const std::vector<double>& x) const;
+  double surrogate_share(const std::vector<bool>& region) const;
+
+  SequentialProblem problem_;
+  SequentialOptions options_;
+  std::vector<std::vector<double>> start_;
+  std::vector<SimulatedValue> values_;
+  std::vector<std::vector<double>> pending_;
+  int proposed_ = 0, reported_ = 0, sequential_reported_ = 0, stable_ = 0;
+  bool converged_ = false;
+  double last_overlap_ = 0, last_surrogate_share_ = 1;
+  std::vector<bool> last_region_;
+  RegimeSurrogate surrogate_;
+  std::optional<Posterior> posterior_;
+  bool stale_ = true;
+};
+
+}  // namespace grancal::calibration

@@ -1,0 +1,185 @@
+// Twin experiments in ctest: hidden truths on the slipping-drum stand-in (slipping_drum.hpp),
+// their "measured" angles simulated at five speeds, then the sequential design runs from
+// nothing. Every truth must lie inside the 95 % credible region (credibility < 0.95) within
+// the budget of 30 parameter sets.
+#include "grancal/calibration/sequential.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+
+#include "grancal/calibration/identifiability.hpp"
+#include "grancal/core/error.hpp"
+#include "slipping_drum.hpp"
+
+namespace grancal::calibration {
+namespace {
+
+using testing::simulate;
+using testing::slipping_drum_angle;
+
+const std::vector<double> speeds = {10, 20, 30, 40, 50};
+constexpr double run_noise = 0.3;    // deg, scatter and standard error of one simulated angle
+constexpr double measured_u = 1.0;   // deg, 1 sigma of a measured angle
+
+// The posterior a perfect surrogate would give: the stand-in itself in the likelihood,
+// sigma^2 = u^2 + noise^2 per speed, on the same 41 x 41 grid; 95 % HPD hull of each marginal.
+std::vector<double> oracle_widths(const std::vector<MeasuredValue>& meas) {
+  const int g = 41;
+  std::vector<double> logl(g * g);
+  for (int i = 0; i < g; ++i)
+    for (int j = 0; j < g; ++j) {
+      double l = 0;
+      for (const MeasuredValue& m : meas) {
+        const double r = m.value - slipping_drum_angle(i / 40.0, j / 40.0, m.condition);
+        l -= 0.5 * r * r / (measured_u * measured_u + run_noise * run_noise);
+      }
+      logl[i * g + j] = l;
+    }
+  const double top = *std::max_element(logl.begin(), logl.end());
+  std::vector<double> widths;
+  for (int k = 0; k < 2; ++k) {
+    std::vector<double> mass(g, 0.0);
+    for (int i = 0; i < g; ++i)
+      for (int j = 0; j < g; ++j) mass[k == 0 ? i : j] += std::exp(logl[i * g + j] - top);
+    const double total = std::accumulate(mass.begin(), mass.end(), 0.0);
+    std::vector<int> order(g);
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) { return mass[a] > mass[b]; });
+    double sum = 0;
+    int lo = g, hi = 0;
+    for (int i : order) {
+      lo = std::min(lo, i), hi = std::max(hi, i);
+      if ((sum += mass[i]) >= 0.95 * total) break;
+    }
+    widths.push_back(std::min(1.0, (hi + 0.5) / 40.0) - std::max(0.0, (lo - 0.5) / 40.0));
+  }
+  return widths;
+}
+
+struct TwinResult {
+  std::vector<double> oracle_widths;
+  double credibility = 1;
+  int sets = 0;
+  std::string stop;
+  nlohmann::json identifiability;
+  std::pair<double, double> interval_mu_r, interval_mu;
+};
+
+TwinResult run_twin(double mu_r, double mu, std::uint64_t seed) {
+  Random rng(seed);
+  SequentialProblem problem;
+  problem.names = {"mu_r", "mu"};
+  problem.bounds = {{0.0, 1.0}, {0.0, 1.0}};
+  for (double rpm : speeds)  // the twin "measurement": one simulation at the truth
+    problem.measurements.push_back({rpm, 0, slipping_drum_angle(mu_r, mu, rpm) + rng.normal(0.0, run_noise), measured_u, 1.0});
+  TwinResult r;
+  r.oracle_widths = oracle_widths(problem.measurements);
+  SequentialOptions options;
+  options.seed = seed;
+  options.batch = 2;
+  SequentialDesign design(problem, options);
+  int run = 0;
+  // two sets in flight, finished oldest first, as two workers would
+  std::vector<std::vector<double>> running;
+  while (!design.done()) {
+    while (auto x = design.next()) running.push_back(*x);
+    if (running.empty()) break;
+    std::vector<SimulatedValue> values;
+    for (double rpm : speeds) values.push_back(simulate(running.front(), rpm, run_noise, rng, ++run));
+    design.report(running.front(), values);
+    running.erase(running.begin());
+  }
+  r.sets = design.reported();
+  r.stop = design.stop_reason();
+  const Posterior* post = design.posterior();
+  if (post == nullptr) return r;
+  r.credibility = post->credibility({mu_r, mu});
+  r.interval_mu_r = post->marginal(0).hpd95;
+  r.interval_mu = post->marginal(1).hpd95;
+  r.identifiability = identifiability(*post, {{"rolling friction", "sliding friction"}, {"angle"}, {}, "rpm", 200});
+  return r;
+}
+
+void expect_truth_inside(const TwinResult& r, const char* what) {
+  EXPECT_LT(r.credibility, 0.95) << what << ": the truth lies outside the 95 % region";
+  EXPECT_LE(r.sets, 30) << what;
+  EXPECT_FALSE(r.stop.empty()) << what;
+  std::printf("[twin] %s: credibility of the truth %.3f after %d sets (%s); 95 %%: mu_r %.3f-%.3f, mu %.3f-%.3f "
+              "(a perfect surrogate: widths %.3f, %.3f)\n  %s\n", what, r.credibility, r.sets, r.stop.c_str(),
+              r.interval_mu_r.first, r.interval_mu_r.second, r.interval_mu.first, r.interval_mu.second, r.oracle_widths[0],
+              r.oracle_widths[1], r.identifiability["summary"].get<std::string>().c_str());
+}
+
+// Where the bed holds, both coefficients matter and the five speeds separate them: the
+// sequential posterior's 95 % intervals must be no wider than 1.5 times those of the posterior
+// a perfect surrogate would give (the stand-in itself in the likelihood: the size the
+// measurements allow), and no narrower than half of them (not over-confident).
+TEST(SequentialTwin, InteriorTruthIsFoundAndAsSharpAsTheDataAllow) {
+  const TwinResult r = run_twin(0.3, 0.4, 21);
+  expect_truth_inside(r, "interior (mu_r 0.3, mu 0.4)");
+  const double w_mu_r = r.interval_mu_r.second - r.interval_mu_r.first, w_mu = r.interval_mu.second - r.interval_mu.first;
+  EXPECT_LE(w_mu_r, 1.5 * r.oracle_widths[0]);
+  EXPECT_LE(w_mu, 1.5 * r.oracle_widths[1]);
+  EXPECT_GE(w_mu_r, 0.5 * r.oracle_widths[0]);
+  EXPECT_GE(w_mu, 0.5 * r.oracle_widths[1]);
+}
+
+// In the slipping corner the angle does not depend on rolling friction and hardly on sliding
+// friction: the truth must still be inside, and the answer must say that rolling friction is
+// not pinned and sliding friction only bounded above (below the onset, 0.25-0.35).
+TEST(SequentialTwin, SlippingCornerTruthIsInsideAndSaidToBeBoundedAbove) {
+  const TwinResult r = run_twin(0.1, 0.1, 22);
+  expect_truth_inside(r, "slipping corner (mu_r 0.1, mu 0.1)");
+  EXPECT_LE(r.interval_mu.second, testing::slip_onset(1.0) + 0.1);
+  EXPECT_EQ(r.identifiability["parameters"][0]["kind"], "unconstrained");
+  EXPECT_EQ(r.identifiability["parameters"][1]["kind"], "bounded_above");
+}
+
+// High sliding friction: the angle saturates in mu (6 (1 - exp(-(mu - mu_c)/0.15))), so mu
+// is only bounded below: the truth inside, and the answer says so.
+TEST(SequentialTwin, SaturatedTruthIsInsideAndSaidToBeBoundedBelow) {
+  const TwinResult r = run_twin(0.7, 0.9, 23);
+  expect_truth_inside(r, "saturated (mu_r 0.7, mu 0.9)");
+  EXPECT_EQ(r.identifiability["parameters"][1]["kind"], "bounded_below");
+}
+
+// Just above the onset a little more sliding friction and a little less rolling friction
+// give the same angles (a ridge): the truth must be inside.
+TEST(SequentialTwin, RidgeTruthNearTheOnsetIsInside) {
+  const TwinResult r = run_twin(0.5, 0.36, 24);
+  expect_truth_inside(r, "ridge (mu_r 0.5, mu 0.36)");
+}
+
+TEST(SequentialDesign, RefusesABudgetSmallerThanTheStartDesign) {
+  SequentialProblem p{{"a", "b"}, {{0, 1}, {0, 1}}, {{30, 0, 40, 1, 1}}, 1};
+  SequentialOptions o;
+  o.initial_points = 8;
+  o.budget = 6;
+  EXPECT_THROW(SequentialDesign(p, o), ParameterError);
+}
+
+// The start design is handed out at once, then nothing until it has finished; a resumed set
+// (reported without next()) counts toward the budget.
+TEST(SequentialDesign, WaitsForTheStartDesignAndCountsResumedSets) {
+  SequentialProblem p{{"mu_r", "mu"}, {{0, 1}, {0, 1}}, {{30, 0, 45, 1, 1}}, 1};
+  SequentialOptions o;
+  o.initial_points = 4;
+  o.budget = 6;
+  o.batch = 1;
+  SequentialDesign d(p, o);
+  d.report({0.5, 0.5}, {});  // from a store: counts as a set
+  std::vector<std::vector<double>> got;
+  while (auto x = d.next()) got.push_back(*x);
+  EXPECT_EQ(got.size(), 3u);
+  EXPECT_FALSE(d.next().has_value());
+  Random rng(1);
+  int run = 0;
+  for (const auto& x : got) d.report(x, {simulate(x, 30, 0.3, rng, ++run)});
+  ASSERT_TRUE(d.next().has_value());   // one sequential set (batch 1) ...
+  EXPECT_FALSE(d.next().has_value());  // ... and no second before it finishes
+}
+
+}  // namespace
+}  // namespace grancal::calibration
