@@ -9,6 +9,7 @@
 #include "grancal/campaign/calibrate.hpp"
 #include "grancal/campaign/campaign_spec.hpp"
 #include "grancal/campaign/point_source.hpp"
+#include "grancal/campaign/posterior_answer.hpp"
 #include "grancal/core/log.hpp"
 #include "grancal/drum/dry_run.hpp"
 #include "grancal/spec/case.hpp"
@@ -32,7 +33,9 @@ void dry_run(const campaign::CalibrateOptions& o) {
   }
   std::vector<std::string> first;
   const std::vector<campaign::ParameterSet> design =
-      spec.design.kind == campaign::DesignKind::surrogate ? std::vector<campaign::ParameterSet>{} : campaign::fixed_design(spec);
+      spec.design.kind == campaign::DesignKind::surrogate || spec.design.kind == campaign::DesignKind::sequential
+          ? std::vector<campaign::ParameterSet>{}
+          : campaign::fixed_design(spec);
   for (std::size_t i = 0; i < spec.parameters.size(); ++i) {
     const double v = design.empty() ? 0.5 * (spec.parameters[i].lo + spec.parameters[i].hi) : design.front().values[i];
     first.push_back(spec.parameters[i].key + "=" + fmt::format("{}", v));
@@ -67,9 +70,10 @@ void dry_run(const campaign::CalibrateOptions& o) {
 void add_calibrate_command(CLI::App& app) {
   auto opts = std::make_shared<campaign::CalibrateOptions>();
   auto quiet = std::make_shared<bool>(false);
+  auto credibility = std::make_shared<std::string>();
+  auto json = std::make_shared<bool>(false);
   CLI::App* sub = app.add_subcommand("calibrate", "Run a calibration campaign (design of drum runs) and fit the friction");
   sub->add_option("campaign", opts->campaign, "Campaign file (TOML), e.g. examples/quick-calibration.toml")
-      ->required()
       ->check(CLI::ExistingFile);
   sub->add_option("--out,-o", opts->out, "Output folder (default: <campaign stem>-calibration)");
   sub->add_flag("--resume", opts->resume, "Continue the campaign in --out: finished runs are kept and not run again");
@@ -82,8 +86,22 @@ void add_calibrate_command(CLI::App& app) {
   auto dry = std::make_shared<bool>(false);
   sub->add_flag("--dry-run", *dry,
                 "print the runs, their particle-steps and the time they take at the engine rate measured here, then stop");
-  sub->callback([opts, quiet, dry] {
+  sub->add_flag("--check", opts->check_only, "Read and check the campaign and its base case, then stop (runs nothing)");
+  sub->add_option("--credibility", *credibility,
+                  "name=value,... (the campaign's parameter names): print the smallest credible level whose region holds "
+                  "this point, from --out DIR's calibration.json (0 at the most probable point, near 1 far outside); runs nothing");
+  sub->add_flag("--json", *json, "With --credibility: print {\"credibility\": x}");
+  sub->callback([opts, quiet, dry, credibility, json] {
     if (*quiet) log::set_level(log::Level::warn);
+    if (!credibility->empty()) {
+      if (opts->out.empty()) throw CLI::ValidationError("--credibility", "needs --out DIR (the campaign's output folder)");
+      const double c = campaign::credibility_of(opts->out, *credibility);
+      if (*json) std::printf("{\"credibility\": %.6g}\n", c);
+      else std::printf("credibility %.4g: the point lies on the boundary of the %.1f %% credible region\n", c, 100.0 * c);
+      return;
+    }
+    if (*json) throw CLI::ValidationError("--json", "only with --credibility");
+    if (opts->campaign.empty()) throw CLI::ValidationError("campaign", "a campaign file is required (or --credibility with --out)");
     if (*dry) {
       dry_run(*opts);
       return;

@@ -36,6 +36,7 @@ void add_synthetic_run_command(CLI::App& app) {
   sub->add_option("--angle", run->angle_formula, "Angle formula of the variables and rpm")->required();
   sub->add_option("--var", *vars, "name=value");
   sub->add_option("--fail-when", run->fail_when, "Formula; the run fails when it is > 0");
+  sub->add_option("--slipping-when", run->slipping_when, "Formula; the run's regime is \"slipping\" when it is > 0");
   sub->add_option("--rpm", run->rpm, "Drum speed");
   sub->add_option("--noise-deg", run->noise_deg, "Noise of each angle sample");
   sub->add_option("--seed", run->seed, "Noise seed");

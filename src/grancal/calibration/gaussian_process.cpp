@@ -243,6 +243,38 @@ std::vector<GpPrediction> GaussianProcess::leave_one_out() const {
   return out;
 }
 
+std::vector<GpPrediction> GaussianProcess::leave_group_out(const std::vector<int>& group) const {
+  if (!fitted()) throw Error("GaussianProcess::leave_group_out called before fit");
+  const Eigen::Index n = x_.rows();
+  if (static_cast<Eigen::Index>(group.size()) != n) throw ParameterError("GP groups", "one group per training point expected");
+  const Eigen::MatrixXd identity = Eigen::MatrixXd::Identity(n, n);
+  const Eigen::MatrixXd l_inv = chol_lower_.triangularView<Eigen::Lower>().solve(identity);
+  const Eigen::MatrixXd k_inv = l_inv.transpose() * l_inv;
+  std::vector<GpPrediction> out(static_cast<std::size_t>(n));
+  std::vector<bool> done(static_cast<std::size_t>(n), false);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (done[static_cast<std::size_t>(i)]) continue;
+    std::vector<Eigen::Index> b;
+    for (Eigen::Index j = 0; j < n; ++j)
+      if (group[static_cast<std::size_t>(j)] == group[static_cast<std::size_t>(i)]) b.push_back(j);
+    const auto m = static_cast<Eigen::Index>(b.size());
+    Eigen::MatrixXd kbb(m, m);
+    Eigen::VectorXd ab(m);
+    for (Eigen::Index r = 0; r < m; ++r) {
+      ab(r) = alpha_(b[static_cast<std::size_t>(r)]);
+      for (Eigen::Index c = 0; c < m; ++c) kbb(r, c) = k_inv(b[static_cast<std::size_t>(r)], b[static_cast<std::size_t>(c)]);
+    }
+    const Eigen::MatrixXd cov = kbb.inverse();
+    const Eigen::VectorXd shift = cov * ab;
+    for (Eigen::Index r = 0; r < m; ++r) {
+      const Eigen::Index j = b[static_cast<std::size_t>(r)];
+      out[static_cast<std::size_t>(j)] = {y_mean_ + y_scale_ * (y_(j) - shift(r)), y_scale_ * y_scale_ * cov(r, r)};
+      done[static_cast<std::size_t>(j)] = true;
+    }
+  }
+  return out;
+}
+
 GpHyperparameters GaussianProcess::hyperparameters() const {
   GpHyperparameters h;
   if (!fitted()) return h;

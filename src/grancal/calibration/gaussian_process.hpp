@@ -61,6 +61,11 @@ class GaussianProcess {  // zero-mean on standardised targets, Matern 5/2 or squ
   // Closed-form leave-one-out predictions of each training target (R&W eq. 5.12); the
   // variance here includes that point's observation noise.
   std::vector<GpPrediction> leave_one_out() const;
+  // The same with whole groups left out at once (group[i]: the group of training point i, e.g.
+  // its parameter set, so that a set's other speeds do not vouch for it): for a group B,
+  // mu_B = y_B - ([K^-1]_BB)^-1 [K^-1 y]_B, Sigma_B = ([K^-1]_BB)^-1 (the block form of R&W
+  // eq. 5.12). Returns each point's marginal prediction.
+  std::vector<GpPrediction> leave_group_out(const std::vector<int>& group) const;
 
   // Prior covariance k(a, b) of the fitted kernel, in the units of the data.
   double covariance(const Eigen::VectorXd& a, const Eigen::VectorXd& b) const;

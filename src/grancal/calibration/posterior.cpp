@@ -18,6 +18,14 @@ namespace {
 using nlohmann::json;
 constexpr double neg_inf = -std::numeric_limits<double>::infinity();
 
+double gaussian_log_density(const Eigen::VectorXd& r, const Eigen::MatrixXd& sigma) {
+  const Eigen::LLT<Eigen::MatrixXd> llt(sigma);
+  if (llt.info() != Eigen::Success) return neg_inf;
+  const Eigen::VectorXd z = llt.matrixL().solve(r);
+  const double log_det = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
+  return -0.5 * z.squaredNorm() - 0.5 * log_det - 0.5 * static_cast<double>(r.size()) * std::log(2 * pi);
+}
+
 int nodes_per_axis(int wanted, std::size_t dims, int max_nodes) {
   int g = std::max(2, wanted);
   while (g > 2 && std::pow(static_cast<double>(g), static_cast<double>(dims)) > max_nodes) --g;
@@ -73,7 +81,13 @@ Posterior::Posterior(const RegimeSurrogate& surrogate, std::vector<MeasuredValue
   }
   meas_.erase(std::remove_if(meas_.begin(), meas_.end(), [](const MeasuredValue& m) { return m.weight == 0; }), meas_.end());
   if (meas_.empty()) throw ParameterError("posterior", "every measurement has weight 0");
-  for (const MeasuredValue& m : meas_) queries_.push_back({m.condition, m.observable});
+  for (const MeasuredValue& m : meas_) {
+    queries_.push_back({m.condition, m.observable});
+    auto it = std::find(conditions_.begin(), conditions_.end(), m.condition);
+    if (it == conditions_.end()) it = conditions_.insert(conditions_.end(), m.condition);
+    condition_of_.push_back(static_cast<std::size_t>(it - conditions_.begin()));
+  }
+  if (conditions_.size() > 30) throw ParameterError("posterior", "at most 30 distinct conditions");
 
   const int g = nodes_per_axis(options_.grid, d, options_.max_nodes);
   std::size_t total = 1;
@@ -109,20 +123,64 @@ std::vector<double> Posterior::node(std::size_t index) const {
 }
 
 double Posterior::log_likelihood_unchecked(const std::vector<double>& params) const {
-  const SurrogatePrediction p = surrogate_.predict(params, queries_);
+  const BranchPrediction b = surrogate_.predict_branches(params, queries_);
   const auto n = static_cast<Eigen::Index>(meas_.size());
+  // the regime of each condition: fixed where the classifier is sure, else both are tried
+  const std::size_t conditions = conditions_.size();
+  std::vector<double> p(conditions, 0.0);
+  for (Eigen::Index i = 0; i < n; ++i) p[condition_of_[static_cast<std::size_t>(i)]] = b.slipping(i);
+  std::vector<std::size_t> open;
+  unsigned fixed = 0;
+  double log_fixed = 0;
+  for (std::size_t c = 0; c < conditions; ++c) {
+    if (p[c] < 1e-9) log_fixed += std::log1p(-p[c]);
+    else if (p[c] > 1 - 1e-9) fixed |= 1u << c, log_fixed += std::log(p[c]);
+    else open.push_back(c);
+  }
+  if (open.size() > max_open_conditions) return log_likelihood_moments(params);
+  double best = neg_inf;
+  std::vector<double> terms;
+  for (unsigned pattern = 0; pattern < (1u << open.size()); ++pattern) {
+    unsigned regimes = fixed;
+    double log_w = log_fixed;
+    for (std::size_t k = 0; k < open.size(); ++k) {
+      const bool slips = (pattern >> k) & 1u;
+      if (slips) regimes |= 1u << open[k];
+      log_w += slips ? std::log(p[open[k]]) : std::log1p(-p[open[k]]);
+    }
+    Eigen::MatrixXd sigma(n, n);
+    Eigen::VectorXd r(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const int ri = (regimes >> condition_of_[static_cast<std::size_t>(i)]) & 1u;
+      const MeasuredValue& m = meas_[static_cast<std::size_t>(i)];
+      r(i) = m.value - b.mean[ri](i);
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const int rj = (regimes >> condition_of_[static_cast<std::size_t>(j)]) & 1u;
+        sigma(i, j) = ri == rj ? b.covariance[ri](i, j) : 0.0;  // the two regimes' surrogates are independent
+      }
+      sigma(i, i) += b.nugget[ri](i) + m.uncertainty * m.uncertainty / m.weight;
+    }
+    const double l = gaussian_log_density(r, sigma) + log_w;
+    terms.push_back(l);
+    best = std::max(best, l);
+  }
+  if (!std::isfinite(best)) return neg_inf;
+  double sum = 0;
+  for (double t : terms) sum += std::exp(t - best);
+  return best + std::log(sum);
+}
+
+// The moment-matched Gaussian of the mixture (SurrogatePrediction), for many unsure conditions.
+double Posterior::log_likelihood_moments(const std::vector<double>& params) const {
+  const SurrogatePrediction p = surrogate_.predict(params, queries_);
   Eigen::MatrixXd sigma = p.covariance;
-  Eigen::VectorXd r(n);
-  for (Eigen::Index i = 0; i < n; ++i) {
+  Eigen::VectorXd r(static_cast<Eigen::Index>(meas_.size()));
+  for (Eigen::Index i = 0; i < r.size(); ++i) {
     const MeasuredValue& m = meas_[static_cast<std::size_t>(i)];
     r(i) = m.value - p.mean(i);
     sigma(i, i) += p.nugget(i) + m.uncertainty * m.uncertainty / m.weight;
   }
-  const Eigen::LLT<Eigen::MatrixXd> llt(sigma);
-  if (llt.info() != Eigen::Success) return neg_inf;
-  const Eigen::VectorXd z = llt.matrixL().solve(r);
-  const double log_det = 2.0 * llt.matrixLLT().diagonal().array().log().sum();
-  return -0.5 * z.squaredNorm() - 0.5 * log_det - 0.5 * static_cast<double>(n) * std::log(2 * pi);
+  return gaussian_log_density(r, sigma);
 }
 
 double Posterior::log_likelihood(const std::vector<double>& params) const {

@@ -3,12 +3,15 @@
 // simulations (surrogate.hpp).
 //
 // Likelihood. The measurements m (one per condition and observable) are taken as one draw of
-//   m ~ N(mu(theta), S(theta) + diag(nugget(theta) + u^2)),
-// mu and S the surrogate's mean and covariance of the long-run simulated values at theta
-// (S couples the conditions: the surrogate's error at one parameter set is shared by its
-// speeds), nugget the scatter of one simulation about that value (learned from the runs'
-// replicate-free spread beyond their standard errors), u the measurement's 1-sigma
-// uncertainty. A condition's weight w multiplies its residual's precision by w (w = 1:
+// a mixture over the regime pattern z (which conditions slip), weighted by the classifier's
+// probabilities P(z) = prod_c p_c^z_c (1 - p_c)^(1 - z_c):
+//   m ~ sum_z P(z) N(mu_z(theta), S_z(theta) + diag(nugget_z(theta) + u^2)),
+// mu_z and S_z the surrogate's mean and covariance of the long-run simulated values in those
+// regimes (S couples the conditions of one regime: the surrogate's error at one parameter set
+// is shared by its speeds), nugget the scatter of one simulation about that value (learned
+// beyond the runs' standard errors), u the measurement's 1-sigma uncertainty. Conditions whose
+// regime is certain (p < 1e-9 or > 1 - 1e-9) are fixed; with more than 8 unsure conditions
+// the mixture's moment-matched Gaussian is used instead. A condition's weight w multiplies its residual's precision by w (w = 1:
 // plain likelihood; w = 0: ignored).
 // Prior: uniform over the parameter bounds (the box), zero outside.
 // The posterior is evaluated on a regular grid over the box (each node one equal cell);
@@ -83,11 +86,15 @@ class Posterior {
 
  private:
   double log_likelihood_unchecked(const std::vector<double>& params) const;
+  double log_likelihood_moments(const std::vector<double>& params) const;
+  static constexpr std::size_t max_open_conditions = 8;  // 2^8 regime patterns at most
   std::vector<double> polish(std::vector<double> start) const;
 
   const RegimeSurrogate& surrogate_;
   std::vector<MeasuredValue> meas_;
   std::vector<Query> queries_;
+  std::vector<double> conditions_;         // distinct conditions
+  std::vector<std::size_t> condition_of_;  // per measurement
   PosteriorOptions options_;
   std::vector<std::vector<double>> axes_;
   std::vector<double> log_density_, mass_;

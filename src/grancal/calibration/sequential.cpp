@@ -171,9 +171,11 @@ void SequentialDesign::report(const std::vector<double>& params, const std::vect
   if (was_pending) pending_.erase(it);
   else ++proposed_;  // a set from a resumed store
   ++reported_;
-  values_.insert(values_.end(), values.begin(), values.end());
+  std::size_t used = 0;
+  for (const SimulatedValue& v : values)  // observables no measurement asks for are not modelled here
+    if (v.observable < problem_.observables) values_.push_back(v), ++used;
   stale_ = true;
-  if (reported_ <= options_.initial_points || values.empty()) return;
+  if (reported_ <= options_.initial_points || used == 0) return;
   ++sequential_reported_;
   refit();
   if (!posterior_) return;

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 
 #include "grancal/calibration/statistics.hpp"
 #include "grancal/core/error.hpp"
@@ -86,8 +88,22 @@ void RegimeSurrogate::fit_classifier(std::uint64_t seed) {
     X.row(r) = input(v.params, v.condition).transpose();
     y(r) = v.slipping ? 1.0 : -1.0;
   }
-  classifier_ = GaussianProcess(branch_options(seed + 101));
-  classifier_.fit(X, y, Eigen::VectorXd::Zero(n));
+  // Isotropic length (the same share of every input's range), chosen from a few by the
+  // marginal likelihood: with ARD the labels are "explained" by whichever input happens to
+  // separate the few runs (a length of 0.02 in rolling friction for a step in sliding friction).
+  Eigen::VectorXd range = X.colwise().maxCoeff() - X.colwise().minCoeff();
+  for (Eigen::Index k = 0; k < range.size(); ++k) if (!(range(k) > 0)) range(k) = 1.0;
+  const double var = std::max(0.1, (y.array() - y.mean()).square().sum() / static_cast<double>(std::max<Eigen::Index>(1, n - 1)));
+  double best = -std::numeric_limits<double>::infinity();
+  for (double share : {0.1, 0.15, 0.2, 0.3, 0.45, 0.7}) {
+    GpHyperparameters h;
+    for (Eigen::Index k = 0; k < range.size(); ++k) h.length_scales.push_back(share * range(k));
+    h.signal_variance = var;
+    h.noise_variance = 0.01 * var;
+    GaussianProcess gp(branch_options(seed + 101));
+    gp.fit(X, y, Eigen::VectorXd::Zero(n), h);
+    if (gp.log_marginal_likelihood() > best) best = gp.log_marginal_likelihood(), classifier_ = gp;
+  }
 }
 
 void RegimeSurrogate::fit(const std::vector<SimulatedValue>& values, int observables, std::uint64_t seed) {
@@ -129,13 +145,15 @@ double RegimeSurrogate::slip_probability(const Eigen::VectorXd& x) const {
   return normal_cdf(p.mean / std::sqrt(p.variance + classifier_.hyperparameters().noise_variance + 1e-12));
 }
 
-SurrogatePrediction RegimeSurrogate::predict(const std::vector<double>& params, const std::vector<Query>& queries) const {
+BranchPrediction RegimeSurrogate::predict_branches(const std::vector<double>& params, const std::vector<Query>& queries) const {
   if (models_.empty()) throw Error("RegimeSurrogate::predict called before fit");
   const auto q = static_cast<Eigen::Index>(queries.size());
-  SurrogatePrediction out;
-  out.mean.setZero(q);
-  out.covariance.setZero(q, q);
-  out.nugget.setZero(q);
+  BranchPrediction out;
+  for (int r = 0; r < 2; ++r) {
+    out.mean[r].setZero(q);
+    out.covariance[r].setZero(q, q);
+    out.nugget[r].setZero(q);
+  }
   out.slipping.setZero(q);
   for (Eigen::Index i = 0; i < q; ++i) out.slipping(i) = slip_probability(input(params, queries[static_cast<std::size_t>(i)].condition));
   for (int o = 0; o < observables(); ++o) {
@@ -145,9 +163,14 @@ SurrogatePrediction RegimeSurrogate::predict(const std::vector<double>& params, 
     if (rows.empty()) continue;
     const auto m = static_cast<Eigen::Index>(rows.size());
     Eigen::MatrixXd X(m, dims_ + 1);
-    for (Eigen::Index r = 0; r < m; ++r) X.row(r) = input(params, queries[static_cast<std::size_t>(rows[static_cast<std::size_t>(r)])].condition).transpose();
+    for (Eigen::Index r = 0; r < m; ++r)
+      X.row(r) = input(params, queries[static_cast<std::size_t>(rows[static_cast<std::size_t>(r)])].condition).transpose();
     const Model& model = models_[static_cast<std::size_t>(o)];
-    auto branch = [&](const Branch& b, Eigen::VectorXd& mean, Eigen::MatrixXd& cov, double& nugget) {
+    for (int regime = 0; regime < 2; ++regime) {
+      const Branch& b = regime == 0 ? model.rolling : model.slipping;
+      Eigen::VectorXd mean;
+      Eigen::MatrixXd cov;
+      double nugget = 0;
       if (b.has_gp) {
         GaussianProcess::Joint j = b.gp.predict_joint(X);
         mean = std::move(j.mean);
@@ -156,37 +179,55 @@ SurrogatePrediction RegimeSurrogate::predict(const std::vector<double>& params, 
       } else {
         mean = Eigen::VectorXd::Constant(m, b.constant_mean);
         cov = Eigen::MatrixXd::Constant(m, m, b.constant_variance);
-        nugget = 0;
       }
-    };
-    Eigen::VectorXd ms, mr;
-    Eigen::MatrixXd ks, kr;
-    double ns = 0, nr = 0;
-    branch(model.slipping, ms, ks, ns);
-    branch(model.rolling, mr, kr, nr);
-    for (Eigen::Index a = 0; a < m; ++a) {
-      const Eigen::Index qa = rows[static_cast<std::size_t>(a)];
-      const double pa = out.slipping(qa);
-      out.mean(qa) = pa * ms(a) + (1 - pa) * mr(a);
-      out.nugget(qa) = pa * ns + (1 - pa) * nr;
-      for (Eigen::Index b = 0; b < m; ++b) {
-        const Eigen::Index qb = rows[static_cast<std::size_t>(b)];
-        const double pb = out.slipping(qb);
-        out.covariance(qa, qb) = pa * pb * ks(a, b) + (1 - pa) * (1 - pb) * kr(a, b);
+      for (Eigen::Index a = 0; a < m; ++a) {
+        const Eigen::Index qa = rows[static_cast<std::size_t>(a)];
+        out.mean[regime](qa) = mean(a);
+        out.nugget[regime](qa) = nugget;
+        for (Eigen::Index c = 0; c < m; ++c) out.covariance[regime](qa, rows[static_cast<std::size_t>(c)]) = cov(a, c);
       }
-      const double d = ms(a) - mr(a);
-      out.covariance(qa, qa) += pa * (1 - pa) * (ks(a, a) + kr(a, a) + d * d);
     }
+  }
+  return out;
+}
+
+SurrogatePrediction RegimeSurrogate::predict(const std::vector<double>& params, const std::vector<Query>& queries) const {
+  const BranchPrediction b = predict_branches(params, queries);
+  const Eigen::Index q = b.slipping.size();
+  SurrogatePrediction out;
+  out.slipping = b.slipping;
+  out.mean.setZero(q);
+  out.nugget.setZero(q);
+  out.covariance.setZero(q, q);
+  for (Eigen::Index a = 0; a < q; ++a) {
+    const double pa = b.slipping(a);
+    out.mean(a) = pa * b.mean[1](a) + (1 - pa) * b.mean[0](a);
+    out.nugget(a) = pa * b.nugget[1](a) + (1 - pa) * b.nugget[0](a);
+    for (Eigen::Index c = 0; c < q; ++c) {
+      const double pc = b.slipping(c);
+      out.covariance(a, c) = pa * pc * b.covariance[1](a, c) + (1 - pa) * (1 - pc) * b.covariance[0](a, c);
+    }
+    const double d = b.mean[1](a) - b.mean[0](a);
+    out.covariance(a, a) += pa * (1 - pa) * (b.covariance[1](a, a) + b.covariance[0](a, a) + d * d);
   }
   return out;
 }
 
 std::vector<LooSummary> RegimeSurrogate::leave_one_out() const {
   if (models_.empty()) throw Error("RegimeSurrogate::leave_one_out called before fit");
+  // Whole parameter sets are left out at once: a set's other speeds would vouch for it.
+  std::map<std::vector<double>, int> set_of;
+  std::vector<int> set(values_.size());
+  for (std::size_t i = 0; i < values_.size(); ++i) set[i] = set_of.emplace(values_[i].params, static_cast<int>(set_of.size())).first->second;
+  auto groups = [&](const std::vector<std::size_t>& members) {
+    std::vector<int> g;
+    for (std::size_t i : members) g.push_back(set[i]);
+    return g;
+  };
   // left-out slip probability of each classifier member, by value index
   std::vector<double> p_loo(values_.size(), constant_slip_);
   if (has_classifier_) {
-    const std::vector<GpPrediction> c = classifier_.leave_one_out();
+    const std::vector<GpPrediction> c = classifier_.leave_group_out(groups(classifier_members_));
     for (std::size_t r = 0; r < classifier_members_.size(); ++r)
       p_loo[classifier_members_[r]] = normal_cdf(c[r].mean / std::sqrt(c[r].variance + 1e-12));
   }
@@ -206,7 +247,7 @@ std::vector<LooSummary> RegimeSurrogate::leave_one_out() const {
       const Branch& own = slipping ? model.slipping : model.rolling;
       const Branch& other = slipping ? model.rolling : model.slipping;
       std::vector<GpPrediction> loo;
-      if (own.has_gp) loo = own.gp.leave_one_out();
+      if (own.has_gp) loo = own.gp.leave_group_out(groups(own.members));
       for (std::size_t r = 0; r < own.members.size(); ++r) {
         const SimulatedValue& v = values_[own.members[r]];
         const Eigen::VectorXd x = input(v.params, v.condition);
@@ -216,8 +257,9 @@ std::vector<LooSummary> RegimeSurrogate::leave_one_out() const {
           v_own = loo[r].variance;  // includes this value's noise
         } else {
           double sum = 0;
-          for (std::size_t j : own.members) if (j != own.members[r]) sum += values_[j].value;
-          m_own = own.members.size() > 1 ? sum / static_cast<double>(own.members.size() - 1) : other.has_gp ? other.gp.predict_mean(x) : other.constant_mean;
+          int count = 0;
+          for (std::size_t j : own.members) if (set[j] != set[own.members[r]]) sum += values_[j].value, ++count;
+          m_own = count > 0 ? sum / count : other.has_gp ? other.gp.predict_mean(x) : other.constant_mean;
           v_own = own.constant_variance;
         }
         double m_other = other.constant_mean, v_other = other.constant_variance;

@@ -6,7 +6,9 @@
 // over-confident on it (examples/README.md). So the runs are split by regime:
 //   - a classifier of "slipping" runs: a GP on the labels +1 (slipping) / -1 over
 //     (parameters, condition), read as p = Phi(m / sqrt(v + s_n^2)) (least-squares
-//     classification, Rasmussen & Williams 2006 section 6.5, with the probit link);
+//     classification, Rasmussen & Williams 2006 section 6.5, with the probit link); its
+//     kernel is isotropic in the inputs' ranges (one length, chosen from a few by the marginal
+//     likelihood), signal variance the labels' variance, noise 1 % of it;
 //   - per observable, one GP through the non-slipping runs and one through the slipping runs
 //     (Matern 5/2 ARD over (parameters, condition), learned nugget);
 //   - their mixture at a query: mean p m_s + (1 - p) m_n; covariance over the queries of one
@@ -53,6 +55,15 @@ struct SurrogatePrediction {
   Eigen::VectorXd slipping;      // per query: probability that a run there slips
 };
 
+// The two regimes apart, for a likelihood that mixes them per regime pattern (posterior.hpp):
+// index 0 the runs that hold, 1 the runs that slip. Covariances couple queries of one observable.
+struct BranchPrediction {
+  Eigen::VectorXd mean[2];
+  Eigen::MatrixXd covariance[2];
+  Eigen::VectorXd nugget[2];
+  Eigen::VectorXd slipping;  // per query
+};
+
 struct LooSummary {
   int points = 0;
   double rmse = 0, max_abs_error = 0, mean_z2 = 0;
@@ -65,9 +76,10 @@ class RegimeSurrogate {
   // Throws ParameterError for no values, mixed dimensions or non-finite values.
   void fit(const std::vector<SimulatedValue>& values, int observables, std::uint64_t seed = 11);
   SurrogatePrediction predict(const std::vector<double>& params, const std::vector<Query>& queries) const;
-  // Closed-form leave-one-out of every value through the whole mixture (its classifier and
-  // its regime's GP both without it): e = mean - value, sd from the mixture's variance plus
-  // that value's noise. Per observable.
+  BranchPrediction predict_branches(const std::vector<double>& params, const std::vector<Query>& queries) const;
+  // Closed-form leave-one-out of every value through the whole mixture, leaving out its whole
+  // parameter set (all its speeds) from the classifier and its regime's GP: e = mean - value,
+  // sd from the mixture's variance plus that value's noise. Per observable.
   std::vector<LooSummary> leave_one_out() const;
   nlohmann::json describe(const std::vector<std::string>& parameter_names,
                           const std::vector<std::string>& observable_names) const;

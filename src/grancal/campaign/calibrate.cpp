@@ -1,5 +1,7 @@
 #include "grancal/campaign/calibrate.hpp"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <thread>
 
@@ -27,6 +29,21 @@ std::filesystem::path default_out(const CalibrateOptions& o) {
   return o.out.empty() ? std::filesystem::path(o.campaign.stem().string() + "-calibration") : o.out;
 }
 
+// A sequential campaign may be resumed with other bounds; bounds that leave out every stored
+// run would throw the earlier work away, so they are refused (a few left out: a warning).
+void check_stored_runs_inside(const CampaignSpec& spec, const Store& store) {
+  int inside = 0, outside = 0;
+  for (const RunRecord& r : store.runs()) {
+    bool in = r.params.size() == spec.parameters.size();
+    for (std::size_t k = 0; in && k < r.params.size(); ++k) in = r.params[k] >= spec.parameters[k].lo && r.params[k] <= spec.parameters[k].hi;
+    (in ? inside : outside) += 1;
+  }
+  if (inside == 0 && outside > 0)
+    throw Error(fmt::format("--resume: the bounds of '{}' exclude every one of the {} runs in the store; widen them, or "
+                            "start a new campaign with another --out", spec.file.string(), outside));
+  if (outside > 0) log::warn("resume: {} stored runs lie outside the campaign's bounds and are not used", outside);
+}
+
 // Everything that can refuse the campaign happens here, before any run.
 Setup prepare(const CalibrateOptions& o) {
   CampaignSpec spec = load_campaign(o.campaign);
@@ -38,6 +55,7 @@ Setup prepare(const CalibrateOptions& o) {
     throw Error("'" + db.string() + "' exists already: continue it with --resume, or choose another --out");
   if (o.resume) {
     Store store = Store::open_for_resume(db, hash);
+    if (spec.design.kind == DesignKind::sequential) check_stored_runs_inside(spec, store);
     log::info("resuming campaign '{}' in {}", spec.name, out.string());
     return {std::move(spec), out, std::move(store)};
   }
@@ -91,6 +109,13 @@ int coordinate(const CalibrateOptions& o, const MpiSession& mpi) {
 }  // namespace
 
 int calibrate(const CalibrateOptions& o) {
+  if (o.check_only) {
+    const CampaignSpec spec = load_campaign(o.campaign);
+    check_case_keys(spec);
+    std::printf("campaign '%s' is valid: %s design, %zu parameters, %zu speeds\n", spec.name.c_str(),
+                to_string(spec.design.kind).c_str(), spec.parameters.size(), spec.conditions.size());
+    return 0;
+  }
   MpiSession mpi;
   if (mpi.active() && mpi.rank() != 0) {  // a worker (size > 1)
     if (!mpi.agree(false)) return 2;  // the coordinator refused the campaign and says why

@@ -14,6 +14,7 @@ struct CalibrateOptions {
   int jobs = 0;                     // runs at once on one machine (0 = fill the cores)
   int threads_per_run = 0;          // 0 = the campaign's setting, else chosen to fill the cores
   bool analyse = true;              // write the answer at the end
+  bool check_only = false;          // read and check the campaign (and the base case), run nothing
   std::filesystem::path executable; // empty: this binary (/proc/self/exe)
 };
 

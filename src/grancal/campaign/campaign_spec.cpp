@@ -163,7 +163,9 @@ DesignKind design_kind(const std::string& s, const SourceLocation& where) {
   if (s == "full_factorial") return DesignKind::full_factorial;
   if (s == "latin_hypercube") return DesignKind::latin_hypercube;
   if (s == "surrogate") return DesignKind::surrogate;
-  throw InputError(where, "design.kind must be \"full_factorial\", \"latin_hypercube\" or \"surrogate\", not \"" + s + "\"");
+  if (s == "sequential") return DesignKind::sequential;
+  throw InputError(where, "design.kind must be \"full_factorial\", \"latin_hypercube\", \"surrogate\" or \"sequential\", not \"" +
+                              s + "\"");
 }
 
 Design read_design(const toml::table* t, const std::string& file) {
@@ -173,11 +175,26 @@ Design read_design(const toml::table* t, const std::string& file) {
   d.kind = design_kind(r.string("kind").value_or("full_factorial"), r.where());
   d.points = r.integer("points", 0);
   d.seed = static_cast<std::uint64_t>(r.integer("seed", 1));
-  d.initial_points = r.integer("initial_points", d.initial_points);
+  d.initial_points = r.integer("initial_points", d.kind == DesignKind::sequential ? 6 : d.initial_points);
   d.budget = r.integer("budget", d.budget);
-  d.min_improvement = r.number("min_improvement", d.min_improvement);
-  d.patience = r.integer("patience", d.patience);
+  if (d.kind == DesignKind::surrogate) {
+    d.min_improvement = r.number("min_improvement", d.min_improvement);
+    d.patience = r.integer("patience", d.patience);
+  }
+  if (d.kind == DesignKind::sequential) {
+    d.batch = r.integer("batch", 0);
+    d.stable_overlap = r.number("stable_overlap", d.stable_overlap);
+    d.stable_sets = r.integer("stable_sets", d.stable_sets);
+  }
   r.reject_unknown();
+  if (d.kind == DesignKind::sequential) {
+    if (d.initial_points < 2) throw InputError(r.where(), "design.initial_points must be >= 2 for a sequential design");
+    if (d.budget < d.initial_points)
+      throw InputError(r.where(), fmt::format("design.budget ({} parameter sets) is smaller than the start design "
+                                              "(initial_points = {})", d.budget, d.initial_points));
+    if (d.batch < 0 || d.stable_sets < 1 || !(d.stable_overlap > 0 && d.stable_overlap <= 1))
+      throw InputError(r.where(), "design: batch >= 0, stable_sets >= 1 and 0 < stable_overlap <= 1 expected");
+  }
   if (d.kind == DesignKind::latin_hypercube && d.points < 2)
     throw InputError(r.where(), "design.points (>= 2) is required for a latin_hypercube design");
   if (d.kind == DesignKind::surrogate && (d.budget < 1 || d.initial_points < 1 || d.initial_points > d.budget))
@@ -198,6 +215,7 @@ Synthetic read_synthetic(const toml::table* t, const std::string& file, const So
   else if (!dur.empty()) throw InputError(r.where(), "experiment.synthetic.duration_s must be [seconds] or [lo, hi]");
   s.settle_s = r.number("settle_s", 0.0);
   s.fail_when = r.string("fail_when").value_or("");
+  s.slipping_when = r.string("slipping_when").value_or("");
   r.reject_unknown();
   if (s.noise_deg < 0 || s.duration_lo_s < 0 || s.duration_hi_s < s.duration_lo_s || s.settle_s < 0)
     throw InputError(r.where(), "experiment.synthetic: noise and durations must be >= 0 and duration lo <= hi");
@@ -233,6 +251,19 @@ Condition read_condition(const toml::table& t, const std::string& file, std::siz
   c.angle_deg = r.number(r.require("angle_deg"), "angle_deg");
   c.uncertainty_deg = r.number("uncertainty_deg");
   c.weight = r.number("weight", 1.0);
+  struct Extra {
+    const char* value_key;
+    const char* u_key;
+    int observable;
+  };
+  for (const auto& [value_key, u_key, observable] : {Extra{"upper_angle_deg", "upper_uncertainty_deg", 1},
+                                                     Extra{"lower_angle_deg", "lower_uncertainty_deg", 2}}) {
+    const std::optional<double> v = r.number(value_key), u = r.number(u_key);
+    if (!v && !u) continue;
+    if (!v || !u || !(*u > 0))
+      throw InputError(r.where(), fmt::format("condition: '{}' needs '{}' (> 0) beside it", value_key, u_key));
+    c.extra.push_back({observable, *v, *u});
+  }
   r.reject_unknown();
   if (!(c.rpm > 0)) throw InputError(r.where(), "condition rpm must be > 0");
   if (c.uncertainty_deg && !(*c.uncertainty_deg > 0)) throw InputError(r.where(), "condition uncertainty_deg must be > 0");
@@ -278,7 +309,8 @@ void check_whole(const CampaignSpec& s, const SourceLocation& top) {
   std::set<double> speeds;
   for (const Condition& c : s.conditions) {
     if (!speeds.insert(c.rpm).second) throw InputError(top, fmt::format("condition rpm {} appears twice", c.rpm));
-    const bool needs_u = s.answer.acceptable_region || s.design.kind == DesignKind::surrogate;
+    const bool needs_u = s.answer.acceptable_region || s.design.kind == DesignKind::surrogate ||
+                         s.design.kind == DesignKind::sequential;
     if (needs_u && !c.uncertainty_deg)
       throw InputError(top, fmt::format("condition rpm {}: uncertainty_deg is required (the acceptable region and the "
                                         "weighted objective need it; set [answer] acceptable_region = false to do without)", c.rpm));
@@ -288,12 +320,18 @@ void check_whole(const CampaignSpec& s, const SourceLocation& top) {
     vars.push_back("rpm");
     Expression check(s.experiment.synthetic.angle_formula, vars);
     if (!s.experiment.synthetic.fail_when.empty()) Expression fail(s.experiment.synthetic.fail_when, vars);
+    if (!s.experiment.synthetic.slipping_when.empty()) Expression slip(s.experiment.synthetic.slipping_when, vars);
   } else if (!s.base_case) {
     throw InputError(top, "a drum campaign needs campaign.base_case (the case file to vary)");
   }
 }
 
 }  // namespace
+
+const std::vector<std::string>& observable_names() {
+  static const std::vector<std::string> names = {"angle", "upper_angle", "lower_angle"};
+  return names;
+}
 
 std::vector<std::string> CampaignSpec::parameter_names() const {
   std::vector<std::string> out;
@@ -312,6 +350,7 @@ std::string to_string(DesignKind kind) {
     case DesignKind::full_factorial: return "full_factorial";
     case DesignKind::latin_hypercube: return "latin_hypercube";
     case DesignKind::surrogate: return "surrogate";
+    case DesignKind::sequential: return "sequential";
   }
   return "?";
 }
@@ -377,10 +416,20 @@ std::string definition_hash(const CampaignSpec& s) {
   if (s.experiment.kind == ExperimentKind::synthetic) {
     const Synthetic& y = s.experiment.synthetic;
     j["synthetic"] = {y.angle_formula, y.noise_deg, y.duration_lo_s, y.duration_hi_s, y.settle_s, y.fail_when, s.seed};
+    if (!y.slipping_when.empty()) j["synthetic"].push_back(y.slipping_when);
   }
   if (s.base_case) j["base_case"] = fmt::format("{:016x}", fnv1a(file_content(*s.base_case)));
-  for (const Parameter& p : s.parameters) j["parameters"].push_back({p.name, p.key, p.tied, p.levels, p.lo, p.hi});
   const Design& d = s.design;
+  if (d.kind == DesignKind::sequential) {
+    // A sequential campaign's runs stay valid simulations whatever the bounds, budget,
+    // stopping rule or measurements: those may change between sessions (a larger budget,
+    // a narrower box, new measurements) and --resume continues with the stored runs.
+    for (const Parameter& p : s.parameters) j["parameters"].push_back({p.name, p.key, p.tied});
+    j["design"] = {to_string(d.kind), d.seed};
+    for (const Condition& c : s.conditions) j["speeds"].push_back(c.rpm);
+    return fmt::format("{:016x}", fnv1a(j.dump()));
+  }
+  for (const Parameter& p : s.parameters) j["parameters"].push_back({p.name, p.key, p.tied, p.levels, p.lo, p.hi});
   j["design"] = {to_string(d.kind), d.points, d.seed, d.initial_points, d.budget, d.min_improvement, d.patience};
   for (const Condition& c : s.conditions) {
     j["speeds"].push_back(c.rpm);

@@ -21,16 +21,28 @@ struct Parameter {
   double lo = 0.0, hi = 0.0;      // bounds (levels' min/max when only levels are given)
 };
 
-enum class DesignKind { full_factorial, latin_hypercube, surrogate };
+enum class DesignKind { full_factorial, latin_hypercube, surrogate, sequential };
 
 struct Design {
   DesignKind kind = DesignKind::full_factorial;
   int points = 0;               // latin hypercube: number of parameter sets
-  std::uint64_t seed = 1;       // latin hypercube and surrogate search
-  int initial_points = 8;       // surrogate search (SearchOptions)
-  int budget = 30;
+  std::uint64_t seed = 1;       // latin hypercube, surrogate search, sequential design
+  int initial_points = 8;       // surrogate search (SearchOptions); sequential: default 6
+  int budget = 30;              // parameter sets, start design included
   double min_improvement = 1e-3;
   int patience = 5;
+  // sequential (calibration/sequential.hpp): sets in flight (0 = fill the workers), and the
+  // stopping rule: the 95 % region's overlap with the previous one, for this many sets in a row
+  int batch = 0;
+  double stable_overlap = 0.9;
+  int stable_sets = 3;
+};
+
+// A further measured observable of a condition (the posterior's likelihood takes it).
+struct ExtraObservable {
+  int observable = 1;      // 1 = upper angle, 2 = lower angle (see observable_names())
+  double value_deg = 0.0;
+  double uncertainty_deg = 0.0;
 };
 
 // A test condition: a drum speed and the angle measured there.
@@ -39,7 +51,12 @@ struct Condition {
   double angle_deg = 0.0;
   std::optional<double> uncertainty_deg;  // 1-sigma of the measured angle
   double weight = 1.0;
+  std::vector<ExtraObservable> extra;     // upper_angle_deg / lower_angle_deg with their uncertainties
 };
+
+// Observables a run gives and a condition may measure: 0 the mean dynamic angle, 1 the upper
+// and 2 the lower angle of the surface (an S-shaped surface's two ends; summary.json angle_deg).
+const std::vector<std::string>& observable_names();
 
 enum class ExperimentKind { drum, synthetic };
 
@@ -52,6 +69,7 @@ struct Synthetic {
   double duration_hi_s = 0.05;
   double settle_s = 0.0;            // duration of a --settle-only fill
   std::string fail_when;            // optional formula: the run fails when it is > 0
+  std::string slipping_when;        // optional formula: the run's regime is "slipping" when it is > 0
 };
 
 struct Experiment {

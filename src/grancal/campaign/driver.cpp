@@ -41,7 +41,7 @@ void CampaignDriver::restore_from_store(bool retry_failed) {
     const bool complete = std::all_of(s.records.begin(), s.records.end(), [](const auto& r) { return r.has_value(); });
     std::vector<RunRecord> recs;
     for (const auto& r : s.records) if (r) recs.push_back(*r);
-    source_->restore(s.set, recs, complete);
+    if (!source_->restore(s.set, recs, complete)) continue;
     s.evaluated = complete;
     if (!complete) resumed_sets_.push_back(point);
     sets_.emplace(point, std::move(s));

@@ -39,6 +39,8 @@ class CampaignDriver {
   Progress progress() const { return progress_; }
   // Runs still to start (for the ETA), counting a fill as a job.
   int jobs_left() const;
+  // How many jobs the executor runs at once (passed to the design).
+  void set_parallel(int runs_at_once) { source_->set_parallel(runs_at_once); }
 
  private:
   struct SetState {

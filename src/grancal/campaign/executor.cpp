@@ -87,6 +87,7 @@ int reap_finished(std::vector<RunningJob>& running, CampaignDriver& driver, Prog
 void run_local(CampaignDriver& driver, const LocalOptions& options) {
   log::info("running {} jobs at once, {} threads each", options.slots.runs_at_once, options.slots.threads_per_run);
   ProgressReporter progress(options.slots.runs_at_once);
+  driver.set_parallel(options.slots.runs_at_once);
   std::vector<RunningJob> running;
   try {
     while (!driver.complete()) {

@@ -90,6 +90,7 @@ std::vector<std::string> synthetic_arguments(const CampaignSpec& spec, const Job
   for (std::size_t i = 0; i < spec.parameters.size(); ++i)
     a.insert(a.end(), {"--var", spec.parameters[i].name + "=" + number(job.params[i])});
   if (!s.fail_when.empty()) a.insert(a.end(), {"--fail-when", s.fail_when});
+  if (!s.slipping_when.empty() && job.kind == JobKind::run) a.insert(a.end(), {"--slipping-when", s.slipping_when});
   if (job.kind == JobKind::settle) {
     a.insert(a.end(), {"--settle-only", "--duration", number(s.settle_s)});
     return a;

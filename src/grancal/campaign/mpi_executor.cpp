@@ -87,6 +87,7 @@ void run_mpi_coordinator(CampaignDriver& driver, const MpiSession& mpi) {
   if (workers < 1) throw Error("an MPI campaign needs at least 2 ranks (1 coordinator, 1 or more workers)");
   log::info("MPI: rank 0 coordinates {} workers", workers);
   ProgressReporter progress(workers);
+  driver.set_parallel(workers);
   std::vector<int> idle;
   std::map<int, Job> in_flight;  // worker rank -> its job
   for (;;) {

@@ -1,12 +1,15 @@
 #include "grancal/campaign/point_source.hpp"
 
+#include <cmath>
+
 #include "grancal/calibration/design.hpp"
 #include "grancal/campaign/store.hpp"
 #include "grancal/core/error.hpp"
 
 namespace grancal::campaign {
 
-std::unique_ptr<PointSource> make_surrogate_source(const CampaignSpec& spec);  // surrogate_source.cpp
+std::unique_ptr<PointSource> make_surrogate_source(const CampaignSpec& spec);   // surrogate_source.cpp
+std::unique_ptr<PointSource> make_sequential_source(const CampaignSpec& spec);  // sequential_source.cpp
 
 namespace {
 
@@ -26,7 +29,7 @@ class FixedSource final : public PointSource {
   void evaluated(const ParameterSet&, const std::vector<RunRecord>&) override {}
   bool exhausted() const override { return next_ >= sets_.size(); }
   int planned() const override { return static_cast<int>(sets_.size()); }
-  void restore(const ParameterSet&, const std::vector<RunRecord>&, bool) override {}
+  bool restore(const ParameterSet&, const std::vector<RunRecord>&, bool) override { return true; }
   bool replays_incomplete() const override { return false; }
 
  private:
@@ -60,8 +63,22 @@ std::optional<double> weighted_objective(const CampaignSpec& spec, const std::ve
   return sum;
 }
 
+std::vector<calibration::SimulatedValue> simulated_values(const std::vector<RunRecord>& records) {
+  std::vector<calibration::SimulatedValue> out;
+  for (const RunRecord& r : records) {
+    if (r.status != "ok" || !std::isfinite(r.angle.mean)) continue;
+    const double se = std::isfinite(r.angle.stderr_) ? r.angle.stderr_ : 0.0;
+    const bool slipping = r.regime == "slipping";
+    out.push_back({r.params, r.rpm, 0, r.angle.mean, se, slipping, r.run});
+    if (std::isfinite(r.angle.upper)) out.push_back({r.params, r.rpm, 1, r.angle.upper, se, slipping, r.run});
+    if (std::isfinite(r.angle.lower)) out.push_back({r.params, r.rpm, 2, r.angle.lower, se, slipping, r.run});
+  }
+  return out;
+}
+
 std::unique_ptr<PointSource> make_point_source(const CampaignSpec& spec) {
   if (spec.design.kind == DesignKind::surrogate) return make_surrogate_source(spec);
+  if (spec.design.kind == DesignKind::sequential) return make_sequential_source(spec);
   return std::make_unique<FixedSource>(fixed_design(spec));
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "grancal/calibration/surrogate.hpp"
 #include "grancal/campaign/campaign_spec.hpp"
 
 namespace grancal::campaign {
@@ -30,9 +31,13 @@ class PointSource {
   // Number of sets the campaign will run at most (for progress and ETA).
   virtual int planned() const = 0;
   // On --resume: a set found in the store (complete or not); sets are numbered past it.
-  virtual void restore(const ParameterSet& set, const std::vector<RunRecord>& records, bool complete) = 0;
+  // Returns false for a set the source does not take (outside a sequential design's bounds):
+  // it is then neither completed nor used.
+  virtual bool restore(const ParameterSet& set, const std::vector<RunRecord>& records, bool complete) = 0;
   // Whether the source wants incomplete stored sets completed (a search does).
   virtual bool replays_incomplete() const = 0;
+  // How many runs the executor runs at once (a sequential design sizes its batches by it).
+  virtual void set_parallel(int runs_at_once) { (void)runs_at_once; }
 };
 
 // The design's parameter sets for full factorial and Latin hypercube designs.
@@ -42,6 +47,10 @@ std::vector<ParameterSet> fixed_design(const CampaignSpec& spec);
 // w_c ((angle_c - measured_c) / u_c)^2 (u = 1 where no uncertainty is given).
 // nullopt if any run failed.
 std::optional<double> weighted_objective(const CampaignSpec& spec, const std::vector<RunRecord>& records);
+
+// The simulated values of a set's successful runs for the posterior: the mean angle (observable
+// 0), the upper (1) and lower (2) angles where finite, each with the angle's standard error.
+std::vector<calibration::SimulatedValue> simulated_values(const std::vector<RunRecord>& records);
 
 // The source for a campaign's design kind.
 std::unique_ptr<PointSource> make_point_source(const CampaignSpec& spec);

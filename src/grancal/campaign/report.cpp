@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "grancal/calibration/answer.hpp"
+#include "grancal/campaign/posterior_answer.hpp"
 #include "grancal/core/atomic_file.hpp"
 #include "grancal/core/constants.hpp"
 #include "grancal/core/error.hpp"
@@ -62,7 +63,8 @@ std::string best_overall(const CampaignSpec& spec, const nlohmann::json& best) {
 }
 
 std::string region(const nlohmann::json& reg) {
-  std::string out = fmt::format("\nAcceptable region (agreement within {} sigma at every speed): {} of the grid ({:.1f}%)\n",
+  std::string out = fmt::format("\nAcceptable region of the single-GP surrogate (agreement within {} sigma at every speed; "
+                                "kept for comparison, the posterior above is the answer): {} of the grid ({:.1f}%)\n",
                                 number_or_nan(reg, "coverage_sigma"), reg.value("count", 0), 100.0 * number_or_nan(reg, "fraction"));
   if (!reg.contains("ranges") || !reg["ranges"].is_object()) return out;
   const nlohmann::json& ranges = reg["ranges"];
@@ -109,11 +111,16 @@ nlohmann::json analyse_campaign(const CampaignSpec& spec, const std::vector<RunR
   opt.region_grid = spec.answer.region_grid;
   opt.parameter_names = spec.parameter_names();
   opt.bounds = spec.bounds();
-  return calibration::analyse(obs, meas, opt);
+  nlohmann::json answer = calibration::analyse(obs, meas, opt);
+  nlohmann::json post = posterior_answer(spec, runs);
+  for (const char* key : {"posterior", "posterior_surrogate", "identifiability"}) answer[key] = post[key];
+  for (const nlohmann::json& n : post["notes"]) answer["notes"].push_back(n);
+  return answer;
 }
 
 std::string answer_table(const CampaignSpec& spec, const nlohmann::json& a) {
-  std::string out = table7(spec, a.value("per_condition_best", nlohmann::json::array()));
+  std::string out = posterior_table(spec, a);
+  out += table7(spec, a.value("per_condition_best", nlohmann::json::array()));
   if (a.contains("best_overall")) out += best_overall(spec, a["best_overall"]);
   if (a.contains("acceptable_region") && spec.answer.acceptable_region) out += region(a["acceptable_region"]);
   for (const nlohmann::json& n : a.value("notes", nlohmann::json::array()))

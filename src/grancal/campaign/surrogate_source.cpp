@@ -26,10 +26,11 @@ class SurrogateSource final : public PointSource {
   void evaluated(const ParameterSet& set, const std::vector<RunRecord>& records) override { report(set, records); }
   bool exhausted() const override { return search_.done() || proposed_ >= spec_.design.budget; }
   int planned() const override { return spec_.design.budget; }
-  void restore(const ParameterSet& set, const std::vector<RunRecord>& records, bool complete) override {
+  bool restore(const ParameterSet& set, const std::vector<RunRecord>& records, bool complete) override {
     ++proposed_;
     next_point_ = std::max(next_point_, set.point + 1);
     if (complete) report(set, records);
+    return true;
   }
   bool replays_incomplete() const override { return true; }
 

@@ -51,6 +51,8 @@ void run_synthetic(const SyntheticRun& run) {
   const double mean = sum / kSamples;
   const double var = std::max(0.0, (sum2 - kSamples * mean * mean) / (kSamples - 1));
   const double sd = std::sqrt(var);
+  const bool slipping =
+      !run.slipping_when.empty() && Expression(run.slipping_when, names(vars)).evaluate(vars) > 0.0;
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const nlohmann::json summary = {
       {"schema_version", output_schema_version},
@@ -60,7 +62,7 @@ void run_synthetic(const SyntheticRun& run) {
       {"angle_deg", {{"mean", mean}, {"std", sd}, {"stderr", sd / std::sqrt(kSamples)}, {"upper", mean + sd},
                      {"lower", mean - sd}, {"samples", kSamples}}},
       {"steady_from_s", 0.5},
-      {"regime", "rolling"},
+      {"regime", slipping ? "slipping" : "rolling"},
       {"wall_s", wall},
       {"simulated_s", 2.0},
       {"rpm", run.rpm}};

@@ -15,6 +15,7 @@ struct SyntheticRun {
   std::string angle_formula;
   std::map<std::string, double> variables;  // parameter name -> value ("rpm" is added)
   std::string fail_when;                    // formula; the run fails when it is > 0
+  std::string slipping_when;                // formula; regime "slipping" when it is > 0, else "rolling"
   double rpm = 0.0;
   double noise_deg = 0.0;
   std::uint64_t seed = 1;

@@ -87,5 +87,51 @@ TEST(CampaignSpec, DefinitionHashFollowsTheRunsNotTheAnalysis) {
   EXPECT_NE(base, definition_hash(load_campaign(dir.write("d.toml", other))));
 }
 
+// The sequential design as written: its keys, its default start design, and the refusal of
+// a budget below the start design (with the file's name and the design's line).
+TEST(CampaignSpec, ReadsASequentialDesign) {
+  ScratchDir dir("spec-seq");
+  const CampaignSpec s = load_campaign(dir.write("s.toml", synthetic_campaign("\n[design]\nkind = \"sequential\"\nbudget = 12\nbatch = 2\n")));
+  EXPECT_EQ(s.design.kind, DesignKind::sequential);
+  EXPECT_EQ(s.design.initial_points, 6);
+  EXPECT_EQ(s.design.budget, 12);
+  EXPECT_EQ(s.design.batch, 2);
+  const std::string e = error_of(dir.write("t.toml", synthetic_campaign("\n[design]\nkind = \"sequential\"\ninitial_points = 8\nbudget = 5\n")));
+  EXPECT_NE(e.find("t.toml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("smaller than the start design"), std::string::npos) << e;
+  // a surrogate-search key is not a sequential one
+  EXPECT_NE(error_of(dir.write("u.toml", synthetic_campaign("\n[design]\nkind = \"sequential\"\npatience = 3\n"))).find("unknown key"),
+            std::string::npos);
+}
+
+// A sequential campaign's stored runs stay valid when the budget or the measurements change:
+// its definition hash ignores them (a fixed design's does not ignore its levels).
+TEST(CampaignSpec, SequentialHashIgnoresBudgetAndMeasurements) {
+  ScratchDir dir("spec-seq-hash");
+  const std::string design = "\n[design]\nkind = \"sequential\"\nbudget = 12\n";
+  const std::string base = definition_hash(load_campaign(dir.write("a.toml", synthetic_campaign(design))));
+  std::string more = design;
+  more.replace(more.find("12"), 2, "20");
+  EXPECT_EQ(base, definition_hash(load_campaign(dir.write("b.toml", synthetic_campaign(more)))));
+  std::string measured = synthetic_campaign(design);
+  measured.replace(measured.find("33.0"), 4, "34.5");
+  EXPECT_EQ(base, definition_hash(load_campaign(dir.write("c.toml", measured))));
+}
+
+// Upper and lower angles as further measurements of a condition, each with its uncertainty.
+TEST(CampaignSpec, ReadsUpperAndLowerAnglesOfACondition) {
+  ScratchDir dir("spec-extra");
+  std::string text = synthetic_campaign();
+  text.replace(text.find("angle_deg = 33.0"), 16, "angle_deg = 33.0\nupper_angle_deg = 40.0\nupper_uncertainty_deg = 1.5");
+  const CampaignSpec s = load_campaign(dir.write("a.toml", text));
+  ASSERT_EQ(s.conditions[0].extra.size(), 1u);
+  EXPECT_EQ(s.conditions[0].extra[0].observable, 1);
+  EXPECT_DOUBLE_EQ(s.conditions[0].extra[0].value_deg, 40.0);
+  EXPECT_DOUBLE_EQ(s.conditions[0].extra[0].uncertainty_deg, 1.5);
+  std::string bad = synthetic_campaign();
+  bad.replace(bad.find("angle_deg = 33.0"), 16, "angle_deg = 33.0\nlower_angle_deg = 30.0");
+  EXPECT_NE(error_of(dir.write("b.toml", bad)).find("lower_uncertainty_deg"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace grancal::campaign

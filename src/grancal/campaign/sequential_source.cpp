@@ -1,0 +1,118 @@
+// Sequential design (`[design] kind = "sequential"`): drives grancal::calibration::
+// SequentialDesign. A set is proposed when a worker is free and fewer than a batch of sets are
+// in flight; it is reported once all its speeds have finished, with every observable of its
+// successful runs. Stored sets outside the campaign's bounds (bounds narrowed between
+// sessions) are left out, with a warning.
+#include <algorithm>
+#include <cmath>
+
+#include "grancal/calibration/sequential.hpp"
+#include "grancal/campaign/point_source.hpp"
+#include "grancal/campaign/store.hpp"
+#include "grancal/core/log.hpp"
+
+namespace grancal::campaign {
+
+calibration::SequentialProblem sequential_problem(const CampaignSpec& spec);  // below, also used by the answer
+
+namespace {
+
+class SequentialSource final : public PointSource {
+ public:
+  explicit SequentialSource(const CampaignSpec& spec) : spec_(spec), design_(sequential_problem(spec), options(spec)) {}
+
+  std::optional<ParameterSet> next() override {
+    std::optional<std::vector<double>> x = design_.next();
+    if (!x) return std::nullopt;
+    return ParameterSet{next_point_++, *x};
+  }
+  void evaluated(const ParameterSet& set, const std::vector<RunRecord>& records) override { report(set, records); }
+  bool exhausted() const override { return design_.done(); }
+  int planned() const override { return spec_.design.budget; }
+  bool restore(const ParameterSet& set, const std::vector<RunRecord>& records, bool complete) override {
+    next_point_ = std::max(next_point_, set.point + 1);
+    if (!inside(set.values)) {
+      log::warn("sequential design: stored set {} lies outside the campaign's bounds and is not used", set.point);
+      return false;
+    }
+    if (complete) report(set, records);
+    return true;
+  }
+  bool replays_incomplete() const override { return true; }
+  void set_parallel(int runs_at_once) override {
+    const int speeds = static_cast<int>(spec_.conditions.size());
+    const int batch = spec_.design.batch > 0 ? spec_.design.batch : std::max(1, (runs_at_once + speeds - 1) / speeds);
+    design_.set_batch(batch);
+    log::info("sequential design: {} parameter sets in flight at once ({} runs at once, {} speeds per set)", batch,
+              runs_at_once, speeds);
+  }
+
+ private:
+  static calibration::SequentialOptions options(const CampaignSpec& spec) {
+    calibration::SequentialOptions o;
+    o.initial_points = spec.design.initial_points;
+    o.budget = spec.design.budget;
+    o.batch = std::max(1, spec.design.batch);
+    o.stable_overlap = spec.design.stable_overlap;
+    o.stable_sets = spec.design.stable_sets;
+    o.seed = spec.design.seed;
+    o.grid = spec.answer.region_grid;
+    return o;
+  }
+  bool inside(const std::vector<double>& x) const {
+    for (std::size_t k = 0; k < x.size(); ++k)
+      if (x[k] < spec_.parameters[k].lo || x[k] > spec_.parameters[k].hi) return false;
+    return true;
+  }
+  void report(const ParameterSet& set, const std::vector<RunRecord>& records) {
+    const std::vector<calibration::SimulatedValue> values = simulated_values(records);
+    if (values.empty()) log::warn("sequential design: set {} has no successful run", set.point);
+    for (const RunRecord& r : records) all_.push_back(r);
+    design_.report(set.values, values);
+    if (design_.reported() == spec_.design.initial_points) warn_unreached();
+    if (design_.reported() > spec_.design.initial_points)
+      log::info("sequential design: set {} done ({} of at most {}); 95 % region overlap with the previous {:.2f}, surrogate "
+                "share of its variance {:.2f}", set.point, design_.reported(), spec_.design.budget, design_.last_overlap(),
+                design_.last_surrogate_share());
+    if (design_.done()) log::info("sequential design: {}", design_.stop_reason());
+  }
+  // A measured angle beyond every angle the start design reached at that speed.
+  void warn_unreached() const {
+    for (const Condition& c : spec_.conditions) {
+      double lo = INFINITY, hi = -INFINITY;
+      for (const RunRecord& r : all_)
+        if (r.status == "ok" && r.rpm == c.rpm) lo = std::min(lo, r.angle.mean), hi = std::max(hi, r.angle.mean);
+      if (lo <= hi && (c.angle_deg < lo || c.angle_deg > hi))
+        log::warn("condition {} rpm: the measured angle {} deg lies outside the {:.1f}-{:.1f} deg the start design reached; "
+                  "the design looks at the edges of the box, and if no run reaches it the posterior piles up there",
+                  c.rpm, c.angle_deg, lo, hi);
+    }
+  }
+
+  const CampaignSpec& spec_;
+  calibration::SequentialDesign design_;
+  std::vector<RunRecord> all_;
+  int next_point_ = 1;
+};
+
+}  // namespace
+
+calibration::SequentialProblem sequential_problem(const CampaignSpec& spec) {
+  calibration::SequentialProblem p;
+  p.names = spec.parameter_names();
+  p.bounds = spec.bounds();
+  p.observables = 1;
+  for (const Condition& c : spec.conditions) {
+    const double w = c.weight;
+    p.measurements.push_back({c.rpm, 0, c.angle_deg, c.uncertainty_deg.value_or(1.0), w});
+    for (const ExtraObservable& e : c.extra) {
+      p.measurements.push_back({c.rpm, e.observable, e.value_deg, e.uncertainty_deg, w});
+      p.observables = std::max(p.observables, e.observable + 1);
+    }
+  }
+  return p;
+}
+
+std::unique_ptr<PointSource> make_sequential_source(const CampaignSpec& spec) { return std::make_unique<SequentialSource>(spec); }
+
+}  // namespace grancal::campaign

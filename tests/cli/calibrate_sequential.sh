@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# The sequential design end to end on a synthetic experiment with a slipping step: the
+# campaign stops within its budget, the truth lies inside the 95 % credible region
+# (--credibility), the console says what is pinned; a SIGKILL in the middle and --resume
+# lose and repeat nothing; bad input is refused before any run (a budget below the start
+# design, bounds that exclude every stored run, bad --credibility points).
+# Usage: bash calibrate_sequential.sh <grancal> <repo-root>
+set -uo pipefail
+grancal=$1; root=$2
+command -v sqlite3 >/dev/null || { echo "FAIL: needs the sqlite3 command-line tool (Debian package sqlite3)"; exit 1; }
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+campaign=$root/tests/cli/calibrate/sequential.toml
+out=$work/out; db=$out/campaign.sqlite
+
+# 1. run, kill after some runs, resume to the end
+"$grancal" calibrate "$campaign" --out "$out" --jobs 2 >"$work/first.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 400); do
+  n=0
+  [ -e "$db" ] && n=$(sqlite3 -readonly "$db" "SELECT count(*) FROM runs" 2>/dev/null || echo 0)
+  [ "${n:-0}" -ge 16 ] && break
+  sleep 0.05
+done
+kill -KILL "$pid" 2>/dev/null || { cat "$work/first.log"; fail "the campaign ended before the kill"; }
+wait "$pid" 2>/dev/null
+before=$(sqlite3 "$db" "SELECT count(*) FROM runs")
+sqlite3 "$db" "SELECT run, finished_at, angle_mean FROM runs ORDER BY run" >"$work/kept.txt"
+"$grancal" calibrate "$campaign" --out "$out" --resume --jobs 2 >"$work/second.log" 2>&1 || { cat "$work/second.log"; fail "resume failed"; }
+grep -q "resume: $before runs finished earlier are kept" "$work/second.log" || { cat "$work/second.log"; fail "resume did not keep the runs"; }
+kept=$(sqlite3 "$db" "SELECT run, finished_at, angle_mean FROM runs ORDER BY run" | grep -Fxf "$work/kept.txt" | wc -l)
+[ "$kept" = "$before" ] || fail "runs finished before the kill were changed"
+total=$(sqlite3 "$db" "SELECT count(*) FROM runs"); distinct=$(sqlite3 "$db" "SELECT count(DISTINCT run) FROM runs")
+sets=$(sqlite3 "$db" "SELECT count(DISTINCT point) FROM runs")
+[ "$total" = "$distinct" ] || fail "duplicate runs"
+[ "$total" = $((2 * sets)) ] || fail "expected 2 runs per set, got $total runs for $sets sets"
+[ "$sets" -le 16 ] || fail "the budget of 16 sets was exceeded ($sets)"
+grep -q "sequential design: " "$work/second.log" || { cat "$work/second.log"; fail "no stopping message"; }
+grep -q "Posterior over the parameters" "$work/second.log" || { cat "$work/second.log"; fail "no posterior on the console"; }
+grep -q "sliding friction only bounded below" "$work/second.log" || { cat "$work/second.log"; fail "no identifiability sentence for static friction"; }
+[ -s "$out/calibration.json" ] || fail "no calibration.json"
+
+# 2. the truth inside the 95 % region; a far point outside
+c=$("$grancal" calibrate --out "$out" --credibility rolling=0.5,static=0.6 --json) || fail "--credibility failed"
+python3 -c "import json,sys; c=json.loads(sys.argv[1])['credibility']; sys.exit(0 if c < 0.95 else 1)" "$c" || fail "truth outside the 95 % region: $c"
+c=$("$grancal" calibrate --out "$out" --credibility rolling=0.0,static=0.1 --json) || fail "--credibility failed"
+python3 -c "import json,sys; c=json.loads(sys.argv[1])['credibility']; sys.exit(0 if c > 0.99 else 1)" "$c" || fail "a far point is inside: $c"
+echo "sets: $sets, killed after $before runs; truth credibility ok"
+
+# 3. bad --credibility points
+for bad in "rolling=0.5" "rolling=0.5,mu=0.3" "rolling=0.5,static=1.5" "rolling=x,static=0.5" "rolling=0.5,static=0.5,rolling=0.1"; do
+  "$grancal" calibrate --out "$out" --credibility "$bad" >"$work/log" 2>&1 && fail "--credibility $bad accepted"
+  grep -q "credibility" "$work/log" || { cat "$work/log"; fail "--credibility $bad: unclear message"; }
+done
+
+# 4. bounds that exclude every stored run, on --resume: refused, database untouched
+sed -e 's|^bounds = \[0.0, 1.0\]|bounds = [2.0, 3.0]|' "$campaign" >"$work/moved.toml"
+sum=$(md5sum <"$db")
+"$grancal" calibrate "$work/moved.toml" --out "$out" --resume >"$work/log" 2>&1
+[ $? = 2 ] && grep -q "exclude every one" "$work/log" || { cat "$work/log"; fail "bounds excluding every run: no refusal"; }
+[ "$(md5sum <"$db")" = "$sum" ] || fail "the database was modified"
+
+# 5. a budget smaller than the start design: refused before any run, naming the file
+sed -e 's|^budget = 16|budget = 4|' "$campaign" >"$work/small.toml"
+"$grancal" calibrate "$work/small.toml" --out "$work/small" >"$work/log" 2>&1
+[ $? = 2 ] && grep -q "small.toml" "$work/log" && grep -q "smaller than the start design" "$work/log" || { cat "$work/log"; fail "small budget"; }
+[ ! -e "$work/small/campaign.sqlite" ] || fail "a database was created for a refused campaign"
+# 6. the example campaigns are valid as shipped
+for f in "$root"/examples/*calibration*.toml; do
+  "$grancal" calibrate "$f" --check >"$work/log" 2>&1 || { cat "$work/log"; fail "$f is refused"; }
+done
+echo "PASS: sequential campaign within budget, truth inside, resumed without loss, bad input refused"
