@@ -1,8 +1,13 @@
-// Force evaluation: gravity, particle pairs from the Verlet list, primitive walls.
-// Threads: each thread owns a static range of particles i and accumulates into its own
-// buffer (thread 0 into the particle arrays); the buffers are summed afterwards. Results
-// therefore differ between thread counts only by summation order (round-off).
+// Force evaluation: gravity, particle pairs from the Verlet list, primitive walls, meshes.
+// Threads: each thread owns a contiguous range of particle slots (cell-sorted, so a region
+// of space), evaluates the pairs those particles own and their walls, writes the forces of
+// its own range directly, and queues what it owes to particles of other ranges (pairs
+// across a range boundary); each thread then adds what the others owe to its range. No two
+// threads write one particle, and no full-size buffer per thread is needed. Results differ
+// between thread counts only by summation order (round-off).
 #include <omp.h>
+
+#include <algorithm>
 
 #include "grancal/contact/hertz_mindlin.hpp"
 #include "grancal/mesh/motion.hpp"
@@ -165,48 +170,167 @@ inline void mesh_contacts(const Model& model, State& s, int i, Accumulator& acc,
   s.mesh_contact_count[i] = static_cast<std::uint8_t>(count);
 }
 
-// The pairs owned by particle i (PHYSICS.md contact law, sphere-sphere).
+// ---- particle pairs ------------------------------------------------------------------
+// The pairs are evaluated in three passes per batch of touching pairs: detection over the
+// Verlet list (which entries touch, without a branch on the outcome), a gather of the
+// touching pairs' kinematics into a structure of arrays, the SIMD contact law
+// (contact/hertz_mindlin_batch.hpp), and a scatter of forces, torques and histories.
+
+// Slots [lo, hi) of the particle arrays belong to one thread: it writes their forces.
+struct Range {
+  int lo, hi;
+  bool owns(int j) const { return j >= lo && j < hi; }
+};
+
 template <RollingModel R, bool Limit>
-inline void pair_contacts(const Model& model, State& s, int i, Accumulator& acc, bool update_history) {
+void flush_batch(const Model& model, State& s, ThreadScratch& sc, int count, const Range& own, bool update_history) {
+  if (count == 0) return;
   ParticleStore& p = s.particles;
   PairList& list = s.pairs;
-  const Vec3 xi = p.x[i], vi = p.v[i], wi = p.w[i];
-  const double ri = p.radius[i], mi = p.mass[i];
-  const int ti = p.type[i];
-  Vec3 fi{}, ti_sum{};
-  for (int k = list.offset[i], end = list.offset[i + 1]; k < end; ++k) {
-    const int j = list.partner[k];
-    const Vec3 dx = xi - p.x[j];
-    const double rj = p.radius[j];
-    const double rsum = ri + rj;
-    const double d2 = norm2(dx);
-    if (d2 >= rsum * rsum) {
-      if (list.touching[k]) { list.touching[k] = 0; list.history[k] = {}; }
-      continue;
-    }
-    list.touching[k] = 1;
-    const double d = std::sqrt(d2);
-    const double mj = p.mass[j];
-    contact::Kinematics kin;
-    kin.en = dx * (1.0 / d);
-    kin.delta = rsum - d;
-    kin.r_star = ri * rj / rsum;
-    kin.m_star = mi * mj / (mi + mj);
-    kin.c_i = ri - 0.5 * kin.delta;
-    kin.c_j = rj - 0.5 * kin.delta;
-    kin.vr = vi - p.v[j];
-    kin.w_lever = wi * kin.c_i + p.w[j] * kin.c_j;
-    kin.wr = wi - p.w[j];
-    PairHistory h = list.history[k];
-    const contact::Result r = contact::hertz_mindlin<R, Limit>(model.pairs(ti, p.type[j]), kin, model.dt, h);
-    if (update_history) list.history[k] = h;
-    fi += r.force_i;
-    ti_sum += r.torque_i;
-    acc.f[j] -= r.force_i;
-    acc.t[j] += r.torque_j;
+  contact::PairBatch& b = *sc.batch;
+  for (int a = 0; a < count; ++a) {
+    const int k = sc.batch_k[a], i = sc.batch_i[a], j = list.partner[k];
+    const Vec3 d = p.x[i] - p.x[j], vr = p.v[i] - p.v[j];
+    b.dx[a] = d.x; b.dy[a] = d.y; b.dz[a] = d.z;
+    b.vx[a] = vr.x; b.vy[a] = vr.y; b.vz[a] = vr.z;
+    b.wix[a] = p.w[i].x; b.wiy[a] = p.w[i].y; b.wiz[a] = p.w[i].z;
+    b.wjx[a] = p.w[j].x; b.wjy[a] = p.w[j].y; b.wjz[a] = p.w[j].z;
+    b.ri[a] = p.radius[i]; b.rj[a] = p.radius[j];
+    b.mi[a] = p.mass[i]; b.mj[a] = p.mass[j];
+    const PairConstants& c = model.pairs(p.type[i], p.type[j]);
+    b.y_star[a] = c.y_star; b.g_star[a] = c.g_star; b.damp_n[a] = c.damp_n;
+    b.damp_t[a] = c.damp_t; b.mu[a] = c.mu; b.mu_r[a] = c.mu_r;
+    const PairHistory& h = list.history[k];
+    b.sx[a] = h.shear.x; b.sy[a] = h.shear.y; b.sz[a] = h.shear.z;
+    b.rx[a] = h.roll.x; b.ry[a] = h.roll.y; b.rz[a] = h.roll.z;
   }
-  acc.f[i] += fi;
-  acc.t[i] += ti_sum;
+  // pad to whole SIMD vectors with copies of lane 0 (their results are not used)
+  const int padded = (count + 7) / 8 * 8;
+  for (int a = count; a < padded; ++a) {
+    for (double* v : {b.dx, b.dy, b.dz, b.vx, b.vy, b.vz, b.wix, b.wiy, b.wiz, b.wjx, b.wjy, b.wjz, b.ri, b.rj,
+                      b.mi, b.mj, b.y_star, b.g_star, b.damp_n, b.damp_t, b.mu, b.mu_r, b.sx, b.sy, b.sz, b.rx,
+                      b.ry, b.rz})
+      v[a] = v[0];
+  }
+  contact::hertz_mindlin_batch<R, Limit>(b, padded, model.dt);
+  for (int a = 0; a < count; ++a) {
+    const int k = sc.batch_k[a], i = sc.batch_i[a], j = list.partner[k];
+    list.touching[k] = 1;
+    if (update_history) list.history[k] = {{b.sx[a], b.sy[a], b.sz[a]}, {b.rx[a], b.ry[a], b.rz[a]}};
+    const Vec3 f{b.fx[a], b.fy[a], b.fz[a]};
+    p.f[i] += f;
+    p.t[i] += Vec3{b.tix[a], b.tiy[a], b.tiz[a]};
+    const Vec3 tj{b.tjx[a], b.tjy[a], b.tjz[a]};
+    if (own.owns(j)) {
+      p.f[j] -= f;
+      p.t[j] += tj;
+    } else {
+      sc.ghosts.push_back({j, -f, tj});
+    }
+  }
+}
+
+// Every pair owned by the particles of the range.
+template <RollingModel R, bool Limit>
+void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range& own, bool update_history) {
+  const ParticleStore& p = s.particles;
+  PairList& list = s.pairs;
+  int count = 0;
+  for (int i = own.lo; i < own.hi; ++i) {
+    const Vec3 xi = p.x[i];
+    const double ri = p.radius[i];
+    for (int k = list.offset[i], end = list.offset[i + 1]; k < end; ++k) {
+      const int j = list.partner[k];
+      const double rsum = ri + p.radius[j];
+      // whether the pair touches is as likely as not: no branch on it, only on the rare events
+      const unsigned touch = norm2(xi - p.x[j]) < rsum * rsum ? 1u : 0u;
+      const unsigned ended = list.touching[k] & (touch ^ 1u);
+      sc.batch_k[count] = k;
+      sc.batch_i[count] = i;
+      count += static_cast<int>(touch);
+      if (ended) [[unlikely]] {  // the contact ended: its history is deleted
+        list.touching[k] = 0;
+        list.history[k] = {};
+      }
+      if (count == contact::batch_capacity) [[unlikely]] {
+        flush_batch<R, Limit>(model, s, sc, count, own, update_history);
+        count = 0;
+      }
+    }
+  }
+  flush_batch<R, Limit>(model, s, sc, count, own, update_history);
+}
+
+// Splits the slots into nt ranges of about equal work (pair-list entries plus a share per
+// particle for its walls and integration).
+Range thread_range(const PairList& list, int n, int tid, int nt) {
+  auto cut = [&](int t) {
+    if (t == 0) return 0;
+    if (t == nt) return n;
+    const double target = (static_cast<double>(list.offset[n]) + 2.0 * n) * t / nt;
+    int lo = 0, hi = n;  // first i with offset[i] + 2 i >= target
+    while (lo < hi) {
+      const int mid = (lo + hi) / 2;
+      if (list.offset[mid] + 2.0 * mid < target) lo = mid + 1;
+      else hi = mid;
+    }
+    return lo;
+  };
+  return {cut(tid), cut(tid + 1)};
+}
+
+// Marks the particles within reach of a plane or cylinder wall until the next list build.
+void find_wall_candidates(const Model& model, State& s) {
+  const ParticleStore& p = s.particles;
+  const double reach = model.neighbor.skin;
+  std::vector<int>& out = s.neighbor.wall_candidates;
+  out.clear();
+  const int slots = model.wall_slots();
+  for (int i = 0; i < p.size(); ++i) {
+    const double ri = p.radius[i] + reach;
+    bool near = false;
+    for (const PlaneWall& w : model.planes) near = near || dot(p.x[i] - w.point, w.normal) < ri;
+    for (const CylinderWall& w : model.cylinders) {
+      const Vec3 rel = p.x[i] - w.center;
+      const double axial = dot(rel, w.axis);
+      const double r = norm(rel - w.axis * axial);
+      near = near || r > w.radius - ri || (w.caps && std::abs(axial) > w.half_length - ri);
+    }
+    if (near) {
+      out.push_back(i);
+    } else {
+      // out of reach since the last build, so not touching: no history to keep
+      for (int q = 0; q < slots; ++q) {
+        const std::size_t slot = static_cast<std::size_t>(i) * slots + q;
+        s.wall_touching[slot] = 0;
+        s.wall_history[slot] = {};
+      }
+    }
+  }
+  s.neighbor.wall_candidates_build = s.neighbor.builds;
+  s.neighbor.wall_candidates_planes = model.planes;
+  s.neighbor.wall_candidates_cylinders = model.cylinders;
+  s.neighbor.wall_candidates_skin = model.neighbor.skin;
+}
+
+// Whether the candidates were found since the last list build for walls of this geometry
+// (a drum run switches between models whose walls differ only in their spin).
+bool wall_candidates_valid(const Model& model, const NeighborState& nb) {
+  if (nb.wall_candidates_build != nb.builds || nb.wall_candidates_skin != model.neighbor.skin ||
+      nb.wall_candidates_planes.size() != model.planes.size() ||
+      nb.wall_candidates_cylinders.size() != model.cylinders.size())
+    return false;
+  for (std::size_t q = 0; q < model.planes.size(); ++q) {
+    const PlaneWall &a = model.planes[q], &b = nb.wall_candidates_planes[q];
+    if (!(a.point == b.point && a.normal == b.normal)) return false;
+  }
+  for (std::size_t q = 0; q < model.cylinders.size(); ++q) {
+    const CylinderWall &a = model.cylinders[q], &b = nb.wall_candidates_cylinders[q];
+    if (!(a.center == b.center && a.axis == b.axis && a.radius == b.radius && a.half_length == b.half_length &&
+          a.caps == b.caps))
+      return false;
+  }
+  return true;
 }
 
 template <RollingModel R, bool Limit>
@@ -222,50 +346,45 @@ void compute_forces_with(const Model& model, State& s, bool update_history) {
     s.mesh_poses[m] = {mesh::body_to_world(motion, s.time), mesh::angular_velocity(motion, s.time),
                        mesh::axis_point_at(motion, s.time), motion.axis};
   }
+  const bool have_walls = !model.planes.empty() || !model.cylinders.empty();
+  if (have_walls && !wall_candidates_valid(model, s.neighbor)) find_wall_candidates(model, s);
   const int threads = omp_get_max_threads();
   if (static_cast<int>(s.scratch.size()) < threads) s.scratch.resize(static_cast<std::size_t>(threads));
   s.wall_loads.assign(static_cast<std::size_t>(walls), WallLoad{});
-  const bool have_walls = !model.planes.empty() || !model.cylinders.empty();
 #pragma omp parallel if (n > 500)
   {
     const int tid = omp_get_thread_num();
     const int nt = omp_get_num_threads();
     ThreadScratch& sc = s.scratch[static_cast<std::size_t>(tid)];
-    Accumulator acc;
-    if (tid == 0) {
-      acc.f = p.f.data();
-      acc.t = p.t.data();
-    } else {
-      sc.f.resize(static_cast<std::size_t>(n));
-      sc.t.resize(static_cast<std::size_t>(n));
-      acc.f = sc.f.data();
-      acc.t = sc.t.data();
-    }
+    const Range own = thread_range(s.pairs, n, tid, nt);
+    sc.ghosts.clear();
     sc.walls.assign(static_cast<std::size_t>(walls), WallLoad{});
-    acc.walls = sc.walls.data();
-    std::fill(acc.f, acc.f + n, Vec3{});
-    std::fill(acc.t, acc.t + n, Vec3{});
+    Accumulator acc{p.f.data(), p.t.data(), sc.walls.data()};
+    for (int i = own.lo; i < own.hi; ++i) {
+      p.f[i] = model.gravity * p.mass[i];
+      p.t[i] = Vec3{};
+    }
+    pair_contacts<R, Limit>(model, s, sc, own, update_history);
+    if (have_walls) {
+      const std::vector<int>& cand = s.neighbor.wall_candidates;
+      for (auto c = std::lower_bound(cand.begin(), cand.end(), own.lo); c != cand.end() && *c < own.hi; ++c) {
+        plane_contacts<R, Limit>(model, s, *c, acc, update_history);
+        cylinder_contacts<R, Limit>(model, s, *c, acc, update_history);
+      }
+    }
+    if (have_meshes)
+      for (int i = own.lo; i < own.hi; ++i) mesh_contacts<R, Limit>(model, s, i, acc, sc, first_mesh_wall, update_history);
 #pragma omp barrier
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      pair_contacts<R, Limit>(model, s, i, acc, update_history);
-      if (have_walls) {
-        plane_contacts<R, Limit>(model, s, i, acc, update_history);
-        cylinder_contacts<R, Limit>(model, s, i, acc, update_history);
-      }
-      if (have_meshes) mesh_contacts<R, Limit>(model, s, i, acc, sc, first_mesh_wall, update_history);
+    // what the other threads owe to this range, in thread order (deterministic)
+    for (int q = 0; q < nt; ++q) {
+      if (q == tid) continue;
+      for (const GhostLoad& g : s.scratch[static_cast<std::size_t>(q)].ghosts)
+        if (own.owns(g.j)) {
+          p.f[g.j] += g.f;
+          p.t[g.j] += g.t;
+        }
     }
-    // implicit barrier: every buffer complete
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      Vec3 f = p.f[i], t = p.t[i];
-      for (int q = 1; q < nt; ++q) {
-        f += s.scratch[static_cast<std::size_t>(q)].f[i];
-        t += s.scratch[static_cast<std::size_t>(q)].t[i];
-      }
-      p.f[i] = f + model.gravity * p.mass[i];
-      p.t[i] = t;
-    }
+#pragma omp barrier
 #pragma omp single
     for (int q = 0; q < nt; ++q)
       for (int w = 0; w < walls; ++w) {

@@ -2,8 +2,10 @@
 // Everything that changes during a run: time, particles, contact histories, neighbour lists,
 // wall loads, counters. Functions of (Model, State) advance it; Model never changes.
 #include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "grancal/contact/hertz_mindlin_batch.hpp"
 #include "grancal/contact/history.hpp"
 #include "grancal/model/model.hpp"
 #include "grancal/mesh/mesh_query.hpp"
@@ -29,6 +31,13 @@ struct NeighborState {
   std::int64_t builds = 0;
   std::int64_t builds_since_sort = 0;
   double max_displacement2 = 0.0;
+  // Particles within reach of a plane or cylinder wall (closer than R_i + skin at the last
+  // build; the walls' surfaces do not move), in slot order, and the model they were found for.
+  std::vector<int> wall_candidates;
+  std::int64_t wall_candidates_build = -1;  // the value of `builds` they were found at
+  std::vector<PlaneWall> wall_candidates_planes;       // the walls they were found for
+  std::vector<CylinderWall> wall_candidates_cylinders;
+  double wall_candidates_skin = -1.0;
 };
 
 // A particle's contact with a mesh wall. Mesh contacts are matched from step to step by
@@ -40,9 +49,25 @@ struct MeshContactSlot {
   int mesh = -1;
 };
 
-// Per-thread accumulation buffers of the force loop (thread 0 writes the particle arrays).
+// A force and torque that a thread owes to a particle outside its own range of slots,
+// applied by the owning thread after the pair loop.
+struct GhostLoad {
+  int j;
+  Vec3 f, t;
+};
+
+// Per-thread work space of the force loop. A thread writes the forces of its own range of
+// particles directly and queues what it owes to other ranges as ghost loads.
 struct ThreadScratch {
-  std::vector<Vec3> f, t;
+  // work space only, nothing that outlives an evaluation: a copied State gets fresh scratch
+  ThreadScratch() = default;
+  ThreadScratch(const ThreadScratch&) : ThreadScratch() {}
+  ThreadScratch& operator=(const ThreadScratch&) { return *this; }
+  ThreadScratch(ThreadScratch&&) = default;
+  ThreadScratch& operator=(ThreadScratch&&) = default;
+  std::unique_ptr<contact::PairBatch> batch = std::make_unique<contact::PairBatch>();
+  int batch_k[contact::batch_capacity], batch_i[contact::batch_capacity];
+  std::vector<GhostLoad> ghosts;
   std::vector<WallLoad> walls;
   mesh::ContactBuffer mesh_contacts;
   MeshContactSlot matched[max_mesh_contacts];
