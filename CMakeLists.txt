@@ -33,6 +33,8 @@ target_compile_options(grancal_options INTERFACE -Wall -Wextra -Wpedantic -Wshad
   -Wno-sign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual)
 # sqrt and friends without errno: the contact loop inlines them (no library call, no branch)
 target_compile_options(grancal_options INTERFACE -fno-math-errno)
+# `#pragma omp simd` (the batched contact law) in every target, also those without OpenMP threads
+target_compile_options(grancal_options INTERFACE -fopenmp-simd)
 if(GRANCAL_WERROR)
   target_compile_options(grancal_options INTERFACE -Werror)
 endif()
