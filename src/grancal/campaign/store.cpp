@@ -1,6 +1,8 @@
 #include "grancal/campaign/store.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <fmt/format.h>
 #include <sqlite3.h>
 #include <unistd.h>
 
@@ -167,8 +169,41 @@ Store& Store::operator=(Store&& other) noexcept {
 }
 Store::~Store() { sqlite3_close(db_); }
 
+namespace {
+
+// The JSON columns of a database someone may have edited or damaged: refused with the row
+// and what was expected, never with the JSON library's text.
+std::vector<std::string> parameter_names(sqlite3* db, const std::filesystem::path& file) {
+  const std::string text = meta_value(db, "parameter_names");
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_array() && std::all_of(j.begin(), j.end(), [](const nlohmann::json& e) { return e.is_string(); }))
+    return j.get<std::vector<std::string>>();
+  throw Error("results database '" + file.string() + "': damaged meta row 'parameter_names' (expected a JSON array of "
+              "names, found '" + text.substr(0, 80) + "')");
+}
+
+std::vector<double> parameter_values(const std::string& text, const std::vector<std::string>& names,
+                                     const std::filesystem::path& file, int run) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  std::vector<double> out;
+  if (j.is_object()) {
+    for (const std::string& n : names) {
+      const auto it = j.find(n);
+      if (it == j.end()) { out.push_back(0.0); continue; }
+      if (!it->is_number()) break;
+      out.push_back(it->get<double>());
+    }
+    if (out.size() == names.size()) return out;
+  }
+  throw Error(fmt::format("results database '{}': run {}: damaged 'parameters' column (expected a JSON object of numbers "
+                          "named {}, found '{}')",
+                          file.string(), run, nlohmann::json(names).dump(), text.substr(0, 80)));
+}
+
+}  // namespace
+
 void Store::record(const RunRecord& r) {
-  const std::vector<std::string> names = nlohmann::json::parse(meta_value(db_, "parameter_names")).get<std::vector<std::string>>();
+  const std::vector<std::string> names = parameter_names(db_, file_);
   nlohmann::json params = nlohmann::json::object();
   for (std::size_t i = 0; i < r.params.size() && i < names.size(); ++i) params[names[i]] = r.params[i];
   exec(db_, "BEGIN IMMEDIATE");
@@ -206,7 +241,7 @@ void Store::record(const RunRecord& r) {
 }
 
 std::vector<RunRecord> Store::runs() const {
-  const std::vector<std::string> names = nlohmann::json::parse(meta_value(db_, "parameter_names")).get<std::vector<std::string>>();
+  const std::vector<std::string> names = parameter_names(db_, file_);
   Statement s(db_, R"sql(SELECT run, point, condition_rpm, parameters, status, angle_mean, angle_std, angle_stderr,
       angle_upper, angle_lower, angle_samples, regime, steady_from_s, wall_s, simulated_s, particles, lost_particles,
       bed_reused, message, grancal_version FROM runs ORDER BY run)sql");
@@ -216,8 +251,7 @@ std::vector<RunRecord> Store::runs() const {
     r.run = s.integer(0);
     r.point = s.integer(1);
     r.rpm = s.real(2);
-    const nlohmann::json params = nlohmann::json::parse(s.text(3));
-    for (const std::string& n : names) r.params.push_back(params.value(n, 0.0));
+    r.params = parameter_values(s.text(3), names, file_, r.run);
     r.status = s.text(4);
     r.angle = {s.real(5), s.real(6), s.real(7), s.real(8), s.real(9), s.integer(10)};
     r.regime = s.text(11);

@@ -2,8 +2,11 @@
 // the experiment around it.
 #include "grancal/drum/run.hpp"
 
+#include <array>
 #include <atomic>
 #include <chrono>
+#include <cstddef>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <fmt/format.h>
@@ -87,7 +90,24 @@ struct RunCounters {
 };
 
 constexpr std::uint32_t checkpoint_magic = 0x47434350;  // "GCCP"
-constexpr std::uint32_t checkpoint_version = 2;  // 2: FlowSample holds mean_speed
+constexpr std::uint32_t checkpoint_version = 3;  // 2: FlowSample holds mean_speed; 3: checksum
+
+// RunCounters from a checkpoint's bytes, refused unless its enum and flags hold valid values
+// (any other byte in a bool is undefined behaviour).
+RunCounters counters_from(BinaryReader& r) {
+  const auto bytes = r.value<std::array<unsigned char, sizeof(RunCounters)>>();
+  for (std::size_t at : {offsetof(RunCounters, settled), offsetof(RunCounters, levelled), offsetof(RunCounters, early_stopped)})
+    if (bytes[at] > 1) throw Error(r.source() + ": damaged checkpoint: a run flag holds " + std::to_string(bytes[at]));
+  std::int32_t phase = 0;
+  std::memcpy(&phase, bytes.data() + offsetof(RunCounters, phase), sizeof phase);
+  if (phase < 0 || phase > static_cast<std::int32_t>(Phase::done))
+    throw Error(r.source() + ": damaged checkpoint: run phase " + std::to_string(phase));
+  RunCounters c;
+  std::memcpy(static_cast<void*>(&c), bytes.data(), sizeof c);
+  if (c.lost < 0 || c.levelled_away < 0 || c.vtk_index < 0 || !std::isfinite(c.settle_time))
+    throw Error(r.source() + ": damaged checkpoint: negative or non-finite run counters");
+  return c;
+}
 
 io::Snapshot snapshot_of(const State& s) {
   const ParticleStore& p = s.particles;
@@ -184,6 +204,7 @@ class DrumRun {
     c_.total_wall_s += seconds_since(session_start);
     if (const auto w = wall_warning()) log::warn("{}", *w);
     result.summary = outputs_.write_summary(summary_json());
+    result.particles_left = state_.particles.size();
     outputs_.write_final_snapshot(snapshot_of(state_), flow_);
     std::filesystem::remove(opt_.out_dir / "checkpoint.bin");
     return result;
@@ -295,6 +316,7 @@ class DrumRun {
     j["settled_bed"] = bed.string();
     RunResult r;
     r.summary = outputs_.write_summary(j);
+    r.particles_left = state_.particles.size();
     log::info("settled bed written to {}", bed.string());
     return r;
   }
@@ -407,22 +429,32 @@ class DrumRun {
       outputs_.save(w);
       static_assert(std::is_trivially_copyable_v<analysis::FlowSample>);
       w.vector(flow_.samples());
+      w.checksum();
     });
   }
 
   void load_checkpoint() {
     const auto path = opt_.out_dir / "checkpoint.bin";
     std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error("--resume: no checkpoint at " + path.string() + " (the run finished, or never wrote one)");
+    if (!in || !std::filesystem::is_regular_file(path))
+      throw Error("--resume: no checkpoint at " + path.string() + " (the run finished, or never wrote one)");
     BinaryReader r(in, path.string());
     if (r.value<std::uint32_t>() != checkpoint_magic) throw Error(path.string() + ": not a grancal checkpoint");
     if (r.value<std::uint32_t>() != checkpoint_version) throw Error(path.string() + ": checkpoint of another grancal version");
     if (r.value<std::uint64_t>() != case_hash(setup_))
       throw Error(path.string() + ": the checkpoint belongs to a different case (or different --set overrides)");
-    c_ = r.value<RunCounters>();
-    read_state(r, state_);
-    outputs_.load(r);
-    flow_.restore(r.vector<analysis::FlowSample>());
+    RunCounters counters = counters_from(r);
+    State state;
+    read_state(r, state);
+    check_state(rotating_model(setup_), state, path.string());
+    RunOutputs outputs(opt_.out_dir, setup_);
+    outputs.load(r);
+    const auto samples = r.vector<analysis::FlowSample>();
+    r.check_checksum();  // nothing of the checkpoint is used before the whole file checks out
+    c_ = counters;
+    state_ = std::move(state);
+    outputs_ = std::move(outputs);
+    flow_.restore(samples);
     log::info("resumed from {} at phase {}, t = {:.6g} s", path.string(), static_cast<int>(c_.phase), state_.time);
   }
 

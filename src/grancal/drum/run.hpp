@@ -25,6 +25,7 @@ struct RunOptions {
 struct RunResult {
   bool interrupted = false;   // stopped by Ctrl-C: a checkpoint was written
   std::filesystem::path summary;
+  std::int64_t particles_left = -1;  // in the drum at the end (-1: interrupted)
 };
 
 // Runs the case. Throws grancal::InputError / Error with context on bad input.

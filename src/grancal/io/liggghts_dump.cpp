@@ -18,7 +18,16 @@ namespace {
 class LineReader {
  public:
   explicit LineReader(const std::filesystem::path& path) : in_(path), file_(path.string()) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) throw Error("'" + file_ + "' is a folder, not a LIGGGHTS dump");
     if (!in_) throw Error("cannot open LIGGGHTS dump '" + file_ + "' for reading");
+    const auto size = std::filesystem::file_size(path, ec);
+    size_ = ec ? 0 : static_cast<std::uint64_t>(size);
+  }
+  // Bytes of the file not read yet (0 when unknown).
+  std::uint64_t bytes_left() {
+    const auto at = in_.tellg();
+    return at < 0 || static_cast<std::uint64_t>(at) > size_ ? 0 : size_ - static_cast<std::uint64_t>(at);
   }
   // Next line, or nullopt at end of file.
   std::optional<std::string> next() {
@@ -41,6 +50,7 @@ class LineReader {
   std::ifstream in_;
   std::string file_;
   int line_ = 0;
+  std::uint64_t size_ = 0;
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -123,7 +133,9 @@ void read_atom_line(LineReader& r, const std::string& line, const Columns& c, Sn
 // Reads one timestep; the "ITEM: TIMESTEP" line has just been read.
 Snapshot read_step(LineReader& r, double dt) {
   Snapshot s;
-  const auto step = parse_number<std::int64_t>(r, split(r.require("the timestep number")).at(0), "a timestep number");
+  const auto step_words = split(r.require("the timestep number"));
+  if (step_words.empty()) r.fail("expected the timestep number, found an empty line");
+  const auto step = parse_number<std::int64_t>(r, step_words[0], "a timestep number");
   s.time = static_cast<double>(step) * dt;
   std::optional<std::size_t> atoms;
   for (;;) {
@@ -137,6 +149,13 @@ Snapshot read_step(LineReader& r, double dt) {
     } else if (starts_with(item, "ITEM: ATOMS")) {
       if (!atoms) r.fail("ITEM: ATOMS before ITEM: NUMBER OF ATOMS");
       const Columns c = parse_columns(r, item);
+      // an atom line holds at least one character and a separator per column: a count the
+      // rest of the file cannot hold is refused before anything is allocated
+      const std::uint64_t room = (r.bytes_left() + 1) / (2 * static_cast<std::uint64_t>(c.count));
+      if (*atoms > room)
+        r.fail(fmt::format("NUMBER OF ATOMS is {}, but the rest of the file has room for at most {} atom lines of {} "
+                           "columns (a damaged or cut dump?)",
+                           *atoms, room, c.count));
       s.reserve(*atoms, c.ox >= 0, c.fx >= 0);
       for (std::size_t i = 0; i < *atoms; ++i) {
         read_atom_line(r, r.require(fmt::format("atom line {} of {}", i + 1, *atoms)), c, s);

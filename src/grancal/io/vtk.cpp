@@ -216,7 +216,9 @@ std::vector<double> read_array(const std::filesystem::path& path, const xml::Ele
     fail_at(path, array.line, fmt::format("DataArray '{}' has {} components, expected {}", name, declared, components));
   }
   std::vector<double> values = parse_numbers(path, array);
-  if (values.size() != points * static_cast<std::size_t>(components)) {
+  // points * components may wrap for a damaged NumberOfPoints: compare by division
+  if (values.size() % static_cast<std::size_t>(components) != 0 ||
+      values.size() / static_cast<std::size_t>(components) != points) {
     fail_at(path, array.line, fmt::format("DataArray '{}' holds {} values, expected {} ({} points x {} components, "
                                           "NumberOfPoints of the Piece)",
                                           name, values.size(), points * static_cast<std::size_t>(components), points,

@@ -1,6 +1,7 @@
 #include "grancal/io/xml.hpp"
 
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -49,6 +50,7 @@ class Parser {
   const std::string& file_;
   std::size_t pos_ = 0;
   int line_ = 1;
+  int depth_ = 0;
 
   [[noreturn]] void fail(const std::string& what) const { throw InputError({file_, line_, 0}, "XML: " + what); }
   bool at_end() const { return pos_ >= s_.size(); }
@@ -129,6 +131,9 @@ class Parser {
   }
 
   std::unique_ptr<Element> element() {
+    // elements nest by recursion (here and in the tree's destructor): bound it
+    if (depth_ >= max_depth) fail("elements nested deeper than " + std::to_string(max_depth) + " levels");
+    ++depth_;
     auto e = std::make_unique<Element>();
     e->line = line_;
     advance();  // '<'
@@ -138,10 +143,12 @@ class Parser {
       advance();
       if (at_end() || s_[pos_] != '>') fail("expected '>' after '/' in <" + e->name + ">");
       advance();
+      --depth_;
       return e;
     }
     advance();  // '>'
     content(*e);
+    --depth_;
     return e;
   }
 
@@ -178,6 +185,8 @@ std::unique_ptr<Element> parse(const std::string& content, const std::string& fi
 }
 
 std::unique_ptr<Element> parse_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error("'" + path + "' is a folder, not an XML (VTK) file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("cannot open '" + path + "' for reading");
   std::ostringstream buffer;

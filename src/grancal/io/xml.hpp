@@ -11,6 +11,10 @@
 
 namespace grancal::io::xml {
 
+// Deepest element nesting parse() accepts (VTK files nest 5 levels); deeper is refused as
+// malformed rather than recursing without bound.
+inline constexpr int max_depth = 64;
+
 struct Element {
   std::string name;
   std::map<std::string, std::string> attributes;
@@ -24,7 +28,8 @@ struct Element {
   std::optional<std::string> attribute(const std::string& key) const;
 };
 
-// Parses a whole document; throws grancal::InputError(file, line) on malformed XML.
+// Parses a whole document; throws grancal::InputError(file, line) on malformed XML
+// (including nesting deeper than max_depth).
 std::unique_ptr<Element> parse(const std::string& content, const std::string& file);
 // Reads and parses a file; throws grancal::Error if it cannot be opened.
 std::unique_ptr<Element> parse_file(const std::string& path);

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <sqlite3.h>
 #include <sstream>
 
 #include "grancal/campaign/job.hpp"
@@ -125,6 +126,31 @@ TEST(Store, ResumeWithAnotherCampaignIsRefusedAndLeavesTheFileUntouched) {
   }
   EXPECT_EQ(bytes(file), before);
   EXPECT_THROW(Store::open_for_resume(dir.path() / "missing.sqlite", "abc"), Error);
+}
+
+// A database row damaged by hand or by a disk (issue #16) was reported as an "internal
+// error" with the JSON library's text; it names the database, the run and the column.
+TEST(Store, ADamagedParametersRowNamesTheRunAndColumn) {
+  ScratchDir dir("store-damaged");
+  const auto file = dir.path() / "c.sqlite";
+  {
+    Store s = Store::create(file, "unit", "abc", {"rolling", "static"});
+    s.record(sample_run(5));
+  }
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+  ASSERT_EQ(sqlite3_exec(db, "UPDATE runs SET parameters = '{\"rolling\": 0.7' WHERE run = 5", nullptr, nullptr, nullptr),
+            SQLITE_OK);
+  sqlite3_close(db);
+  Store again = Store::open_for_resume(file, "abc");
+  try {
+    again.runs();
+    ADD_FAILURE() << "a damaged row was read";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("run 5: damaged 'parameters' column"), std::string::npos) << m;
+    EXPECT_EQ(m.find("json.exception"), std::string::npos) << m;
+  }
 }
 
 }  // namespace

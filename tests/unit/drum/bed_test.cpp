@@ -94,3 +94,169 @@ TEST(DrumBed, DumpWithAnUnknownTypeOrAnAtomOutsideTheDrumIsRefused) {
 
 }  // namespace
 }  // namespace grancal::drum
+
+#include "grancal/core/binary_io.hpp"
+
+namespace grancal::drum {
+namespace {
+
+// The particles of a bed file, written field by field so that a test can damage them.
+struct BedArrays {
+  std::vector<ParticleId> id;
+  std::vector<int> type;
+  std::vector<double> radius;
+  std::vector<Vec3> x, v, w;
+};
+
+BedArrays good_bed() {
+  BedArrays b;
+  for (std::size_t k = 0; k < bed_atoms.size(); ++k) {
+    b.id.push_back(static_cast<ParticleId>(bed_atoms[k].id));
+    b.type.push_back(0);  // the small case's particle type
+    b.radius.push_back(0.001);
+    b.x.push_back(bed_atoms[k].x);
+    b.v.push_back({});
+    b.w.push_back({});
+  }
+  return b;
+}
+
+// Writes `b` in the format of write_bed (drum/bed.cpp), version 2 with its checksum.
+void write_arrays(const std::filesystem::path& path, const DrumSetup& s, const BedArrays& b) {
+  std::ofstream out(path, std::ios::binary);
+  BinaryWriter w(out);
+  w.value(std::uint32_t{0x47434244});
+  w.value(std::uint32_t{2});
+  w.value(s.drum_radius);
+  w.value(s.drum_depth);
+  w.value(static_cast<std::uint64_t>(s.type_names.size()));
+  for (const std::string& t : s.type_names) w.string(t);
+  w.vector(b.id); w.vector(b.type); w.vector(b.radius); w.vector(b.x); w.vector(b.v); w.vector(b.w);
+  w.checksum();
+}
+
+std::string bed_refusal(const DrumSetup& s, const std::filesystem::path& path, const BedArrays& b) {
+  write_arrays(path, s, b);
+  State state;
+  try {
+    read_bed(path, s, state);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(DrumBedDamaged, ABedWrittenByWriteBedReadsBack) {
+  const DrumSetup s = small_setup();
+  TempDir dir("bedok");
+  EXPECT_EQ(bed_refusal(s, dir.path() / "ok.bin", good_bed()), "");
+}
+
+TEST(DrumBedDamaged, ArraysOfDisagreeingLengthsAreRefusedNotRead) {
+  const DrumSetup s = small_setup();
+  TempDir dir("bedlen");
+  BedArrays b = good_bed();
+  b.x.pop_back();  // an id without a position: reading it crashed (issue #16)
+  const std::string e = bed_refusal(s, dir.path() / "short.bin", b);
+  EXPECT_NE(e.find("arrays disagree"), std::string::npos) << e;
+}
+
+TEST(DrumBedDamaged, AFlippedByteFailsTheChecksum) {
+  const DrumSetup s = small_setup();
+  TempDir dir("bedflip");
+  const auto path = dir.path() / "flip.bin";
+  write_arrays(path, s, good_bed());
+  std::fstream f(path, std::ios::binary | std::ios::in | std::ios::out);
+  f.seekp(-30, std::ios::end);  // inside the angular velocities
+  f.put('\x7f');
+  f.close();
+  State state;
+  try {
+    read_bed(path, s, state);
+    ADD_FAILURE() << "a damaged bed was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DrumBedDamaged, AnImplausibleLengthIsRefusedBeforeAllocating) {
+  const DrumSetup s = small_setup();
+  TempDir dir("bedhuge");
+  const auto path = dir.path() / "huge.bin";
+  {
+    std::ofstream out(path, std::ios::binary);
+    BinaryWriter w(out);
+    w.value(std::uint32_t{0x47434244});
+    w.value(std::uint32_t{2});
+    w.value(s.drum_radius);
+    w.value(s.drum_depth);
+    w.value(static_cast<std::uint64_t>(s.type_names.size()));
+    for (const std::string& t : s.type_names) w.string(t);
+    w.value(std::uint64_t{1} << 31);  // 2^31 ids in a file of a hundred bytes
+  }
+  State state;
+  try {
+    read_bed(path, s, state);
+    ADD_FAILURE() << "a damaged bed was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("longer than the"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DrumBedDamaged, AFolderIsNotReportedAsATruncatedFile) {
+  const DrumSetup s = small_setup();
+  TempDir dir("beddir");
+  State state;
+  try {
+    read_bed(dir.path(), s, state);
+    ADD_FAILURE() << "a folder was read as a bed";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DrumBedChecked, ABedOfParticlesFarSmallerThanTheCasesIsRefused) {
+  // the timestep comes from the case's 1 mm radius: 0.1 mm particles would be stepped 10x too coarsely
+  const DrumSetup s = small_setup();
+  TempDir dir("bedsmall");
+  BedArrays b = good_bed();
+  b.radius.assign(b.radius.size(), 0.0001);
+  const std::string e = bed_refusal(s, dir.path() / "small.bin", b);
+  EXPECT_NE(e.find("timestep is computed from the case's radii"), std::string::npos) << e;
+  std::vector<DumpAtom> atoms = bed_atoms;
+  for (DumpAtom& a : atoms) a.radius = 0.0001;
+  const std::string d = refusal(s, dir.path() / "small.dump", atoms);
+  EXPECT_NE(d.find("timestep is computed from the case's radii"), std::string::npos) << d;
+}
+
+TEST(DrumBedChecked, CoincidentParticlesAreRefused) {
+  const DrumSetup s = small_setup();
+  TempDir dir("bedsame");
+  BedArrays b = good_bed();
+  b.x[1] = b.x[0];
+  const std::string e = bed_refusal(s, dir.path() / "same.bin", b);
+  EXPECT_NE(e.find("overlap"), std::string::npos) << e;
+  std::vector<DumpAtom> atoms = bed_atoms;
+  atoms[2].x = atoms[0].x;
+  const std::string d = refusal(s, dir.path() / "same.dump", atoms);
+  EXPECT_NE(d.find("particles 7 and 12 overlap"), std::string::npos) << d;
+}
+
+TEST(DrumBedChecked, AnEmptyBedIsRefused) {
+  const DrumSetup s = small_setup();
+  TempDir dir("bedempty");
+  const std::string e = bed_refusal(s, dir.path() / "empty.bin", BedArrays{});
+  EXPECT_NE(e.find("holds no particle"), std::string::npos) << e;
+}
+
+TEST(DrumBedChecked, ABinaryBedWithAParticleOutsideTheDrumIsRefused) {
+  const DrumSetup s = small_setup();
+  TempDir dir("bedout");
+  BedArrays b = good_bed();
+  b.x[2] = {0.0, 0.0, -0.05};  // 50 mm from the axis of a 12 mm drum
+  const std::string e = bed_refusal(s, dir.path() / "out.bin", b);
+  EXPECT_NE(e.find("outside the case's drum"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace grancal::drum

@@ -98,5 +98,42 @@ TEST(LiggghtsDump, SeveralFilesAreSortedByTime) {
   EXPECT_DOUBLE_EQ(all[1].time, 300.0);
 }
 
+// A damaged count is refused before it sizes anything: NUMBER OF ATOMS of 10^18 in a file
+// of a few lines reserved that many atoms (bad_alloc, "internal error", issue #16).
+TEST(LiggghtsDump, ANumberOfAtomsTheFileCannotHoldIsRefused) {
+  testing::TempDir dir("dump_huge");
+  const auto p = dir.write("huge.dump", "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n1000000000000000000\n"
+                                        "ITEM: BOX BOUNDS pp pp pp\n0 1\n0 1\n0 1\nITEM: ATOMS id x y z radius\n1 0 0 0 0.1\n");
+  try {
+    read_liggghts_dump(p, 1.0);
+    ADD_FAILURE() << "a dump with 10^18 atoms in one line was read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 9) << e.what();
+    EXPECT_NE(std::string(e.what()).find("room for at most 1 atom lines"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LiggghtsDump, AnEmptyTimestepLineIsAnInputError) {
+  testing::TempDir dir("dump_empty_step");
+  const auto p = dir.write("empty.dump", "ITEM: TIMESTEP\n\nITEM: NUMBER OF ATOMS\n1\n");
+  try {
+    read_liggghts_dump(p, 1.0);
+    ADD_FAILURE() << "read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 2) << e.what();
+    EXPECT_NE(std::string(e.what()).find("timestep number"), std::string::npos) << e.what();
+  }
+}
+
+TEST(LiggghtsDump, AFolderIsNamedAsAFolder) {
+  testing::TempDir dir("dump_folder");
+  try {
+    read_liggghts_dump(dir.path(), 1.0);
+    ADD_FAILURE() << "read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is a folder"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace grancal::io

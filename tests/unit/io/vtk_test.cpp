@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "grancal/core/error.hpp"
+#include "grancal/io/xml.hpp"
 #include "test_dir.hpp"
 
 namespace grancal::io {
@@ -169,6 +170,31 @@ TEST(Vtk, MeshAndCollection) {
   EXPECT_EQ(entries[1].group, "mesh");
   EXPECT_EQ(entries[1].part, 1);
   EXPECT_EQ(entries[0].file, (dir.path() / "p_1.vtp").string());
+}
+
+// A .pvd nested a million levels deep overflowed the stack of the recursive parser (a
+// segfault, issue #16); it is refused as malformed XML with its file and line.
+TEST(Vtk, ADeeplyNestedPvdIsRefusedNotACrash) {
+  testing::TempDir dir("vtk_deep");
+  std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\">\n";
+  for (int k = 0; k < 1000000; ++k) text += "<a>";
+  const auto p = dir.write("deep.pvd", text);
+  try {
+    read_pvd(p);
+    ADD_FAILURE() << "read";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where().line, 3) << e.what();
+    EXPECT_NE(std::string(e.what()).find("nested deeper than"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Vtk, NestingAsDeepAsTheLimitIsRead) {
+  testing::TempDir dir("vtk_limit");
+  std::string text = "<VTKFile type=\"Collection\"><Collection/>";
+  for (int k = 2; k < xml::max_depth; ++k) text += "<a>";
+  for (int k = 2; k < xml::max_depth; ++k) text += "</a>";
+  text += "</VTKFile>";
+  EXPECT_TRUE(read_pvd(dir.write("limit.pvd", text)).empty());
 }
 
 }  // namespace
