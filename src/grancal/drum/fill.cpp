@@ -20,8 +20,10 @@ void cross_section_frame(const DrumSetup& s, Vec3& up, Vec3& u) {
 
 struct Site { double height, across; Vec3 p; };
 
-// The sites of the loose placement lattice inside the drum (spacing 2.1 r_max).
-std::vector<Site> lattice_sites(const DrumSetup& s) {
+// The sites of the loose placement lattice inside the drum (spacing 2.1 r_max), lowest
+// layer first. Enumeration stops after the layer that brings the count to `enough`: a
+// large drum with small particles never enumerates sites it will not use.
+std::vector<Site> lattice_sites(const DrumSetup& s, std::size_t enough) {
   double r_max = 0.0;
   for (const ParticleClass& pc : s.classes) r_max = std::max(r_max, pc.radius);
   Vec3 up, u;
@@ -30,7 +32,7 @@ std::vector<Site> lattice_sites(const DrumSetup& s) {
   const double reach_r = s.drum_radius - 1.05 * r_max, reach_l = 0.5 * s.drum_depth - 1.05 * r_max;
   std::vector<Site> sites;
   const int nr = static_cast<int>(s.drum_radius / a) + 1, nl = static_cast<int>(0.5 * s.drum_depth / a) + 1;
-  for (int iv = -nr; iv <= nr; ++iv)
+  for (int iv = -nr; iv <= nr && sites.size() < enough; ++iv)
     for (int iu = -nr; iu <= nr; ++iu)
       for (int il = -nl; il <= nl; ++il) {
         const double hv = iv * a, hu = iu * a, hl = il * a;
@@ -50,13 +52,13 @@ void require_fit(const DrumSetup& s, std::size_t capacity) {
 
 }  // namespace
 
-void check_fill_fits(const DrumSetup& s) { require_fit(s, lattice_sites(s).size()); }
+void check_fill_fits(const DrumSetup& s) { require_fit(s, lattice_sites(s, static_cast<std::size_t>(s.particle_count)).size()); }
 
 void place_particles(const DrumSetup& s, State& state) {
   double r_max = 0.0;
   for (const ParticleClass& pc : s.classes) r_max = std::max(r_max, pc.radius);
   const double a = 2.1 * r_max;
-  std::vector<Site> sites = lattice_sites(s);
+  std::vector<Site> sites = lattice_sites(s, static_cast<std::size_t>(s.particle_count));
   require_fit(s, sites.size());
   const auto n = static_cast<std::size_t>(s.particle_count);
   std::stable_sort(sites.begin(), sites.end(), [](const Site& x, const Site& y) { return x.height < y.height; });

@@ -1,9 +1,12 @@
 #include "grancal/drum/setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
+#include <fstream>
 #include <map>
+#include <unistd.h>
 
 #include "grancal/core/constants.hpp"
 #include "grancal/core/error.hpp"
@@ -101,6 +104,8 @@ std::int64_t particle_count(const spec::CaseSpec& c, const DrumSetup& s) {
       n = c.fill.fill_fraction * c.drum.volume_m3() * c.fill.solid_fraction / mean_volume;
       break;
   }
+  if (!(n < 1e15))  // beyond any memory; llround would overflow
+    throw InputError(c.fill.where_target, fmt::format("the fill target gives {:.3g} particles", n));
   const auto count = static_cast<std::int64_t>(std::llround(n));
   if (count < 1) throw InputError(c.fill.where_target, "the fill target gives no particle");
   return count;
@@ -192,9 +197,75 @@ void add_mesh_walls(const spec::CaseSpec& c, DrumSetup& s) {
   }
 }
 
+constexpr const char* force_hint = "; if you mean it, run with --force";
+
+// Refuses absurd cases before any allocation or step (see Limits).
+void check_budget(const spec::CaseSpec& c, const DrumSetup& s, const Limits& limits) {
+  // the fill lattice (drum/fill.cpp, spacing 2.1 r_max) is enumerated a layer at a time
+  double r_max = 0.0;
+  for (const ParticleClass& pc : s.classes) r_max = std::max(r_max, pc.radius);
+  const double a = 2.1 * r_max;
+  const double layer_sites = (2.0 * s.drum_radius / a + 3.0) * (s.drum_depth / a + 3.0);
+  const double lattice_sites = layer_sites * (2.0 * s.drum_radius / a + 3.0);
+  const double have_d = static_cast<double>(machine_memory_bytes());
+  if (!(layer_sites * 64.0 < 0.5 * have_d) || !(lattice_sites < 1e15))
+    throw InputError(c.drum.where, fmt::format("the drum ({} m across, {} m deep) is {:.3g} particle diameters across: filling "
+                                               "it would need about {:.3g} GB for one layer of the fill lattice (check the "
+                                               "units of the drum and the radius)",
+                                               2.0 * s.drum_radius, s.drum_depth, s.drum_radius / r_max,
+                                               1e-9 * layer_sites * 64.0));
+  const std::uint64_t need = estimated_run_bytes(s.particle_count), have = machine_memory_bytes();
+  if (have > 0 && need > have / 10 * 9)
+    throw InputError(c.fill.where_target,
+                     fmt::format("the fill gives {} particles, which need about {:.3g} GB of memory; this machine has "
+                                 "{:.3g} GB (larger particles or a smaller drum or fill?)",
+                                 s.particle_count, 1e-9 * static_cast<double>(need), 1e-9 * static_cast<double>(have)));
+  if (limits.force) return;
+  if (s.particle_count > limits.max_particles)
+    throw InputError(c.fill.where_target, fmt::format("the fill gives {} particles, more than the limit of {} (check the "
+                                                      "radius and the drum's size and units){}",
+                                                      s.particle_count, limits.max_particles, force_hint));
+  const double dt = s.scene.dt;
+  const double settle_steps = c.settling.max_time_s / dt, rotate_steps = s.rotation_time / dt;
+  if (!(settle_steps + rotate_steps <= limits.max_steps)) {
+    const bool rotation = rotate_steps >= settle_steps;
+    throw InputError(rotation ? c.rotation.where : c.settling.where,
+                     fmt::format("the run would take {:.3g} timesteps ({:.3g} s of {} at dt = {:.3g} s), more than the "
+                                 "limit of {:.3g} (check the speed, duration, revolutions and timestep){}",
+                                 settle_steps + rotate_steps, rotation ? s.rotation_time : c.settling.max_time_s,
+                                 rotation ? "rotation" : "settling", dt, limits.max_steps, force_hint));
+  }
+  const spec::OutputSpec& o = c.output;
+  const auto count = [&](double interval) { return interval > 0.0 ? s.rotation_time / interval : 0.0; };
+  if (count(o.vtk_interval_s) > limits.max_vtk_frames)
+    throw InputError(o.where, fmt::format("output.vtk_interval_s = {} s writes {:.3g} VTK frames over {:.3g} s of rotation, "
+                                          "more than the limit of {:.3g}{}",
+                                          o.vtk_interval_s, count(o.vtk_interval_s), s.rotation_time, limits.max_vtk_frames,
+                                          force_hint));
+  for (const auto& [interval, key] : {std::pair{o.series_interval_s, "series_interval_s"}, {o.angle_interval_s, "angle_interval_s"}})
+    if (count(interval) > limits.max_samples)
+      throw InputError(o.where, fmt::format("output.{} = {} s takes {:.3g} samples over {:.3g} s of rotation, more than "
+                                            "the limit of {:.3g}{}",
+                                            key, interval, count(interval), s.rotation_time, limits.max_samples,
+                                            force_hint));
+}
+
 }  // namespace
 
-DrumSetup make_setup(const spec::CaseSpec& c) {
+std::uint64_t estimated_run_bytes(std::int64_t particles) {
+  return static_cast<std::uint64_t>(std::max<std::int64_t>(particles, 0)) * 2048u;
+}
+
+std::uint64_t machine_memory_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  std::uint64_t bytes = pages > 0 && page > 0 ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page) : 0;
+  std::ifstream cg("/sys/fs/cgroup/memory.max");
+  std::uint64_t limit = 0;
+  if (cg >> limit && limit > 0 && (bytes == 0 || limit < bytes)) bytes = limit;  // "max" fails to parse: no limit
+  return bytes;
+}
+
+DrumSetup make_setup(const spec::CaseSpec& c, const Limits& limits) {
   DrumSetup s;
   s.spec = c;
   s.center = c.drum.center_m;
@@ -252,6 +323,7 @@ DrumSetup make_setup(const spec::CaseSpec& c) {
     throw InputError(c.timestep.where, e.what());
   }
   compile_model(s.scene);  // validates the whole scene now, before any work
+  check_budget(c, s, limits);
   check_fill_fits(s);
   return s;
 }

@@ -53,8 +53,25 @@ struct DrumSetup {
   std::vector<mesh::MeshMotion> display_motions;   // per display mesh: its motion (rotation clock)
 };
 
+// What one case may ask for (docs/CLI.md, "Limits"). A case past max_particles, max_steps
+// or the output counts is a typo more often than a plan, and would run for days or fill the
+// disk: it is refused unless `force` (grancal run --force). A case whose estimated memory
+// exceeds the machine's is refused even when forced.
+struct Limits {
+  std::int64_t max_particles = 10'000'000;
+  double max_steps = 1e8;            // settling (its max_time_s) and rotation together
+  double max_vtk_frames = 1e5;
+  double max_samples = 1e7;          // series rows and angle samples, each
+  bool force = false;
+};
+// Estimated bytes a run of n particles holds (particle arrays, pair list with histories,
+// wall and mesh histories, neighbour grid, the copies made for outputs): 2 kB a particle.
+std::uint64_t estimated_run_bytes(std::int64_t particles);
+// Physical memory of this machine (or the cgroup's limit, if lower), bytes.
+std::uint64_t machine_memory_bytes();
+
 // Throws grancal::InputError (file:line of the offending key) or ParameterError.
-DrumSetup make_setup(const spec::CaseSpec& spec);
+DrumSetup make_setup(const spec::CaseSpec& spec, const Limits& limits = {});
 // The model with the drum at rest (filling, settling) and turning (time 0 = rotation start).
 Model resting_model(const DrumSetup& setup);
 Model rotating_model(const DrumSetup& setup);

@@ -1,5 +1,7 @@
 #include "grancal/mesh/drum_mesh.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -31,7 +33,9 @@ struct Resolved {
 };
 
 int about_one_segment(double length, double segment_length) {
-  return std::max(1, static_cast<int>(std::lround(length / segment_length)));
+  const double n = length / segment_length;
+  if (!(n < 1e7)) throw ParameterError("drum mesh", fmt::format("{:.3g} subdivisions of one segment length; at most 1e7", n));
+  return std::max(1, static_cast<int>(std::lround(n)));
 }
 
 Resolved resolve(const DrumSpec& s) {
@@ -44,6 +48,11 @@ Resolved resolve(const DrumSpec& s) {
   const double segment_length = 2.0 * pi * r.radius / r.segments;
   if (r.axial == 0) r.axial = about_one_segment(s.depth, segment_length);
   if (r.rings == 0) r.rings = about_one_segment(r.radius, segment_length);
+  // triangles: 2 segments (axial + 2 rings); bound it before anything is allocated
+  const double triangles = 2.0 * r.segments * (static_cast<double>(r.axial) + 2.0 * r.rings);
+  if (!(triangles <= 2e7))
+    throw ParameterError("drum mesh", fmt::format("{} segments, {} axial divisions and {} rings make {:.3g} triangles; at "
+                                                  "most 2e7", r.segments, r.axial, r.rings, triangles));
   return r;
 }
 

@@ -199,3 +199,52 @@ TEST(DrumSetup, MeshOutsideTheDrumRefused) {
 
 }  // namespace
 }  // namespace grancal::drum
+
+namespace grancal::drum {
+namespace {
+
+// Budgets (issue #16): a number that would make the run hang, or allocate without bound, is
+// refused with its file:line before any work; --force (Limits::force) lets the absurd but
+// possible ones through.
+TEST(DrumSetupLimits, AOneRevolutionRunAtANanoRpmIsRefusedNotRun) {
+  const std::string slow = replace_line(30, "revolutions = 1", replace_line(29, "speed_rpm = 1e-9"));
+  expect_input_error([&] { small_setup({}, slow); }, "tiny.toml", 28, "timesteps");
+}
+
+TEST(DrumSetupLimits, AFemtosecondTimestepIsRefused) {
+  expect_input_error([] { small_setup({}, replace_line(32, "dt_s = 1e-15")); }, "tiny.toml", 28, "more than the limit");
+}
+
+TEST(DrumSetupLimits, ForceLetsALongRunThrough) {
+  const spec::CaseSpec c = spec::parse_case(replace_line(32, "dt_s = 1e-9"), "tiny.toml", {});
+  EXPECT_THROW(make_setup(c), InputError);
+  Limits forced;
+  forced.force = true;
+  EXPECT_NO_THROW(make_setup(c, forced));
+}
+
+TEST(DrumSetupLimits, ALargeDrumWithTinyParticlesIsRefusedWithTheMemoryFigure) {
+  // a 24 m drum (metres typed for millimetres) of 1 mm spheres: ~3e8 particles, ~600 GB
+  // (slow enough not to centrifuge; the timestep check's impact speed forced past)
+  const std::string big = replace_line(
+      32, "rayleigh_fraction = 0.2\nforce = true", replace_line(29, "speed_rpm = 5", replace_line(5, "inner_diameter_m = 24")));
+  expect_input_error([&] { small_setup({}, big); }, "tiny.toml", 27, "GB of memory");
+}
+
+TEST(DrumSetupLimits, AFewParticlesInAHugeDrumDoNotEnumerateTheWholeLattice) {
+  // 100 particles in a 20 m drum at 5 rpm: the whole fill lattice has ~4e8 sites (~20 GB),
+  // the fill needs the 100 lowest of them
+  const std::string sparse = replace_line(
+      32, "rayleigh_fraction = 0.2\nforce = true",
+      replace_line(29, "speed_rpm = 5", replace_line(27, "particle_count = 100", replace_line(5, "inner_diameter_m = 20"))));
+  const DrumSetup s = small_setup({}, sparse);
+  EXPECT_EQ(s.particle_count, 100);
+}
+
+TEST(DrumSetupLimits, TooManyVtkFramesAreRefused) {
+  expect_input_error([] { small_setup({}, replace_line(38, "angle_interval_s = 0.01\nvtk_interval_s = 1e-9")); },
+                     "tiny.toml", 36, "VTK frames");
+}
+
+}  // namespace
+}  // namespace grancal::drum
