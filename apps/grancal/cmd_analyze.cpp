@@ -249,7 +249,18 @@ Source feed(const AnalyzeOptions& o, analysis::FlowAnalyzer& analyzer) {
   return src;
 }
 
+// Numbers of the command line checked before use: finite and in range.
+void check_numbers(const AnalyzeOptions& o) {
+  const std::pair<const char*, double> non_negative[] = {{"--radius", o.radius}, {"--depth", o.depth}, {"--rpm", o.rpm},
+                                                         {"--dt", o.dt}, {"--from-time", o.from_time}};
+  for (const auto& [name, v] : non_negative)
+    if (!std::isfinite(v) || v < 0.0) throw ParameterError(name, v, "a finite value >= 0 (0 or absent: not given)");
+  if (!std::isfinite(o.exclude_wall_fraction) || o.exclude_wall_fraction < 0.0 || o.exclude_wall_fraction >= 0.5)
+    throw ParameterError("--exclude-wall-fraction", o.exclude_wall_fraction, "a fraction in [0, 0.5)");
+}
+
 void run_analyze(const AnalyzeOptions& o) {
+  check_numbers(o);
   analysis::FlowSettings cfg;
   cfg.rpm = o.rpm;
   if (const std::string file = case_file_of(o); !file.empty() && !(o.rpm > 0)) cfg.rpm = spec::load_case(file).rotation.speed_rpm;

@@ -11,6 +11,8 @@
 #include "grancal/core/atomic_file.hpp"
 #include "grancal/core/error.hpp"
 #include "grancal/drum/dry_run.hpp"
+#include "grancal/core/run_failed.hpp"
+#include "grancal/core/log.hpp"
 #include "grancal/drum/run.hpp"
 #include "grancal/spec/case.hpp"
 
@@ -29,6 +31,7 @@ struct RunCommandOptions {
   double checkpoint_every = 300.0;
   bool quiet = false;
   bool dry_run = false;
+  bool force = false;
 };
 
 void print_estimate(const drum::DrumSetup& setup, const drum::RunEstimate& e) {
@@ -44,11 +47,78 @@ void print_estimate(const drum::DrumSetup& setup, const drum::RunEstimate& e) {
                                 e.threads, e.rate, e.wall_s, e.wall_s / 60.0).c_str());
 }
 
+// Refuses flags that contradict each other or would be ignored.
+void check_options(const RunCommandOptions& o) {
+  if (o.threads < 0) throw Error(fmt::format("--threads {}: expected 0 (all cores) or a positive count", o.threads));
+  if (!std::isfinite(o.early_stop) || o.early_stop < 0.0)
+    throw Error(fmt::format("--early-stop-stderr {}: expected a standard error in degrees > 0", o.early_stop));
+  if (!std::isfinite(o.checkpoint_every) || o.checkpoint_every < 0.0)
+    throw Error(fmt::format("--checkpoint-every {}: expected wall seconds >= 0 (0 = only on Ctrl-C)", o.checkpoint_every));
+  if (o.settle_only && !o.from_bed.empty())
+    throw Error("--settle-only and --from-bed together: a run from a bed does not settle; drop one of them");
+  if (!o.resume.empty()) {
+    if (!o.from_bed.empty()) throw Error("--from-bed with --resume: the checkpoint holds the bed; drop --from-bed");
+    if (o.settle_only) throw Error("--settle-only with --resume: a resumed run continues what it was doing; drop --settle-only");
+    if (!o.overrides.empty() && o.case_file.empty())
+      throw Error("--set with --resume: the run continues the case in its folder (" +
+                  (std::filesystem::path(o.resume) / "case.toml").string() + "); overrides would be ignored, drop them");
+    if (o.force) throw Error("--force with --resume: --resume keeps the folder; --force would clear it");
+  }
+}
+
+// The outputs a run writes into its folder (drum/outputs.hpp), besides the ones others may
+// add under the same names.
+const char* const run_files[] = {"case.toml",     "summary.json", "series.csv",  "run.pvd",   "particles.pvd",
+                                 "walls.pvd",     "paraview.py",  "checkpoint.bin", "settled_bed.bin", "snapshot.png",
+                                 "angle.csv",     "angle.png"};
+const char* const run_folders[] = {"vtk", "frames"};
+
+// The run outputs found in dir, by name.
+std::vector<std::string> run_outputs_in(const std::filesystem::path& dir) {
+  std::vector<std::string> found;
+  std::error_code ec;
+  for (const char* f : run_files)
+    if (std::filesystem::exists(dir / f, ec)) found.emplace_back(f);
+  for (const char* f : run_folders)
+    if (std::filesystem::exists(dir / f, ec)) found.push_back(std::string(f) + "/");
+  return found;
+}
+
+void clear_run_outputs(const std::filesystem::path& dir) {
+  for (const char* f : run_files) std::filesystem::remove(dir / f);
+  for (const char* f : run_folders) std::filesystem::remove_all(dir / f);
+}
+
+// A fresh run goes into a folder that holds no run; --force clears the old outputs first
+// (so no stale frame stays beside the new ones). Returns whether the folder was created.
+bool prepare_run_folder(const std::filesystem::path& dir, bool force) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+    throw Error("--out " + dir.string() + ": is a file, not a folder");
+  const std::vector<std::string> found = run_outputs_in(dir);
+  if (!found.empty()) {
+    std::string list;
+    for (const std::string& f : found) list += (list.empty() ? "" : ", ") + f;
+    const bool interrupted = std::filesystem::exists(dir / "checkpoint.bin", ec);
+    if (!force)
+      throw Error(fmt::format("--out {} holds {} ({}); {}choose another --out, or add --force to delete its outputs and "
+                              "run again",
+                              dir.string(), interrupted ? "an interrupted run" : "a run", list,
+                              interrupted ? "continue it with --resume " + dir.string() + ", " : ""));
+    clear_run_outputs(dir);
+    log::warn("--force: deleted the outputs of the earlier run in {} ({})", dir.string(), list);
+  }
+  if (std::filesystem::exists(dir, ec)) return false;
+  std::filesystem::create_directories(dir);
+  return true;
+}
+
 extern "C" void on_interrupt(int) { drum::request_stop(); }
 
 void print_summary(const std::filesystem::path& path) {
   std::ifstream in(path);
-  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw Error(path.string() + ": the run's summary could not be read back");
   std::printf("%s", fmt::format("\nsummary ({}):\n  particles {} (lost {}), fill fraction {:.3f}\n"
                                 "  dt {:.3g} s = {:.1f}% of Rayleigh, {:.1f} steps per contact\n"
                                 "  simulated {:.3f} s of rotation in {:.1f} s wall, {:.3g} particle-steps/s\n"
@@ -97,6 +167,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_flag("--dry-run", opt->dry_run,
                 "print the particle-steps and the wall time they take at the engine rate measured here (a few seconds), "
                 "then stop");
+  cmd->add_flag("--force", opt->force, "run into a folder holding an earlier run (its outputs are deleted first), and past "
+                                       "the particle, step and output limits (docs/CLI.md)");
   cmd->callback([opt] {
     drum::RunOptions ro;
     std::filesystem::path case_file = opt->case_file;
@@ -108,8 +180,11 @@ void add_run_command(CLI::App& app) {
       ro.out_dir = opt->out;
     }
     if (case_file.empty()) throw Error("run: name a case file (or --resume DIR)");
-    const spec::CaseSpec spec = spec::load_case(case_file, ro.resume && opt->case_file.empty() ? std::vector<std::string>{} : opt->overrides);
-    const drum::DrumSetup setup = drum::make_setup(spec);
+    check_options(*opt);
+    const spec::CaseSpec spec = spec::load_case(case_file, opt->overrides);
+    drum::Limits limits;
+    limits.force = opt->force;
+    const drum::DrumSetup setup = drum::make_setup(spec, limits);
     if (opt->dry_run) {
       print_estimate(setup, drum::estimate_run(setup, !opt->from_bed.empty(), opt->settle_only, opt->threads));
       return;
@@ -120,15 +195,32 @@ void add_run_command(CLI::App& app) {
     ro.early_stop_stderr_deg = opt->early_stop;
     ro.checkpoint_every_s = opt->checkpoint_every;
     ro.progress = !opt->quiet;
-    std::filesystem::create_directories(ro.out_dir);
-    if (!ro.resume) write_file_atomically(ro.out_dir / "case.toml", spec::to_toml(spec));
-    std::signal(SIGINT, on_interrupt);
-    std::signal(SIGTERM, on_interrupt);
-    const drum::RunResult r = drum::run_drum(setup, ro);
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    if (ro.resume && !std::filesystem::is_directory(ro.out_dir))
+      throw Error("--resume " + ro.out_dir.string() + ": no such run folder");
+    const bool created = ro.resume ? false : prepare_run_folder(ro.out_dir, opt->force);
+    drum::RunResult r;
+    try {
+      if (!ro.resume) write_file_atomically(ro.out_dir / "case.toml", spec::to_toml(spec));
+      std::signal(SIGINT, on_interrupt);
+      std::signal(SIGTERM, on_interrupt);
+      r = drum::run_drum(setup, ro);
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+    } catch (...) {
+      // a run that fails leaves the folder as it found it: gone if it made it, else without
+      // the outputs it wrote (a resumed run keeps its checkpoint and outputs)
+      std::signal(SIGINT, SIG_DFL);
+      std::signal(SIGTERM, SIG_DFL);
+      std::error_code ec;
+      if (created) std::filesystem::remove_all(ro.out_dir, ec);
+      else if (!ro.resume) clear_run_outputs(ro.out_dir);
+      throw;
+    }
     if (r.interrupted) throw Error("run interrupted; resume with: grancal run --resume " + ro.out_dir.string());
     print_summary(r.summary);
+    if (r.particles_left == 0)
+      throw RunFailed("the run lost every particle (see the LOST warnings above): the bed left the drum; " +
+                      r.summary.string() + " records it");
     if (std::filesystem::exists(ro.out_dir / "snapshot.png"))
       std::printf("  snapshot: %s\n", (ro.out_dir / "snapshot.png").string().c_str());
   });

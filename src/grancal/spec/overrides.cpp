@@ -66,6 +66,18 @@ bool is_bare_word(std::string_view value) {
 
 // The override's value as a TOML node whose source path is the override text.
 toml::table parse_value(const std::string& value, const std::string& source) {
+  // one value and nothing after it: no comment, no second key, no list of values
+  if (value.find_first_of("\n\r") != std::string::npos) fail(source, "the value holds a line break");
+  try {
+    const toml::table probe = toml::parse(std::string_view("v = [" + value + "]"), std::string_view(source));
+    const toml::array* a = probe.get_as<toml::array>("v");
+    if (a == nullptr || a->size() != 1)
+      fail(source, fmt::format("'{}' is more than one value (quote a string, bracket an array)", value));
+  } catch (const toml::parse_error&) {
+    if (!is_bare_word(value))
+      fail(source, fmt::format("'{}' is not a TOML value (a number, \"string\", true/false or [array]), or has text "
+                               "after its value", value));
+  }
   try {
     return toml::parse(std::string_view("v = " + value), std::string_view(source));
   } catch (const toml::parse_error&) {

@@ -92,6 +92,16 @@ TEST(CaseOverrides, MalformedOverrides) {
   expect_override_error(minimal_case, {"drum.depth_m.x=1"}, "drum.depth_m.x=1", "'depth_m' is a value, not a table");
 }
 
+// Text after the value was dropped without a word (issue #16): a comment, a second value,
+// a second key on a new line.
+TEST(CaseOverrides, TextAfterTheValueIsRefused) {
+  expect_override_error(minimal_case, {"rotation.speed_rpm=20 # was 30"}, "rotation.speed_rpm=20 # was 30",
+                        "has text after its value");
+  expect_override_error(minimal_case, {"rotation.speed_rpm=20, 30"}, "rotation.speed_rpm=20, 30", "more than one value");
+  expect_override_error(minimal_case, {"rotation.speed_rpm=20\nseed = 4"}, "rotation.speed_rpm=20\nseed = 4",
+                        "line break");
+}
+
 TEST(CaseValidKeys, ListsEveryKeyTheCaseAccepts) {
   const CaseSpec c = parse_case(minimal_case, "case.toml");
   const auto keys = valid_keys(c);
