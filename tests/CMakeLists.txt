@@ -38,3 +38,6 @@ foreach(t IN LISTS cli_tests)
   add_test(NAME cli.${tname} COMMAND bash ${t} $<TARGET_FILE:grancal_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${tname} PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
+
+# Fuzz targets: replayed in ctest here; libFuzzer binaries with -DGRANCAL_FUZZ=ON (scripts/fuzz.sh).
+add_subdirectory(fuzz)
