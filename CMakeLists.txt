@@ -26,6 +26,17 @@ find_package(SQLite3 REQUIRED)
 find_package(PNG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
+# OpenCV for the photo module, from Debian's narrow per-module packages (libopencv-core-dev,
+# -imgproc-dev, -imgcodecs-dev, -videoio-dev; docs/PHOTOS.md says why not libopencv-dev).
+# Those ship headers and libraries but no OpenCVConfig.cmake, so the four libraries are
+# found here and gathered into one imported target.
+find_path(OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4 REQUIRED)
+add_library(grancal_opencv INTERFACE)
+foreach(m core imgproc imgcodecs videoio)
+  find_library(OPENCV_${m}_LIBRARY opencv_${m} REQUIRED)
+  target_link_libraries(grancal_opencv INTERFACE ${OPENCV_${m}_LIBRARY})
+endforeach()
+target_include_directories(grancal_opencv SYSTEM INTERFACE ${OPENCV_INCLUDE_DIR})
 
 # Compile options shared by every grancal target.
 add_library(grancal_options INTERFACE)

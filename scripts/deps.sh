@@ -8,6 +8,7 @@ GRANCAL_PACKAGES=(
   libeigen3-dev libnlopt-cxx-dev libopenmpi-dev openmpi-bin
   libsqlite3-dev sqlite3 libpng-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3-vtk9
+  libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-videoio-dev
   ${GRANCAL_EXTRA_PACKAGES:-}
 )
 missing=()

@@ -30,11 +30,13 @@ grancal_module(benchmark   grancal_sim)
 grancal_module(spec        grancal_core tomlplusplus::tomlplusplus)
 grancal_module(io          grancal_core nlohmann_json::nlohmann_json PNG::PNG ZLIB::ZLIB)
 grancal_module(analysis    grancal_io)
+# photographs and videos of a real drum: circle, bed, surface, handed to analysis/'s angle
+grancal_module(photo       grancal_analysis grancal_opencv nlohmann_json::nlohmann_json)
 # the rotating-drum experiment: case -> model, fill, run control, outputs
 grancal_module(drum        grancal_spec grancal_sim grancal_analysis grancal_io nlohmann_json::nlohmann_json)
 # calibration: the mathematics, then the campaign machinery around it
 grancal_module(calibration grancal_core Eigen3::Eigen NLopt::nlopt nlohmann_json::nlohmann_json)
-grancal_module(campaign    grancal_calibration grancal_spec SQLite::SQLite3 MPI::MPI_CXX nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+grancal_module(campaign    grancal_calibration grancal_spec grancal_photo SQLite::SQLite3 MPI::MPI_CXX nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
 get_property(modules GLOBAL PROPERTY GRANCAL_MODULES)
 add_library(grancal INTERFACE)
