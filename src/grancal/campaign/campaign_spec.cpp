@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "grancal/campaign/expression.hpp"
+#include "grancal/campaign/photo_condition.hpp"
 #include "grancal/core/error.hpp"
 
 namespace grancal::campaign {
@@ -248,8 +249,17 @@ Condition read_condition(const toml::table& t, const std::string& file, std::siz
   TableReader r(t, fmt::format("condition[{}]", index), file);
   Condition c;
   c.rpm = r.number(r.require("rpm"), "rpm");
-  c.angle_deg = r.number(r.require("angle_deg"), "angle_deg");
-  c.uncertainty_deg = r.number("uncertainty_deg");
+  const std::optional<std::string> photos = r.string("photos"), video = r.string("video");
+  if (photos || video) {  // the angle comes from the frames (photo_condition.hpp)
+    if (photos && video) throw InputError(r.where(), "a condition takes 'photos' or 'video', not both");
+    if (r.get("angle_deg") || r.get("uncertainty_deg"))
+      throw InputError(r.where(), "a condition with photos takes its angle_deg and uncertainty_deg from them: give neither");
+    c.photos = PhotoSource{photos.value_or(""), video.value_or(""), r.number(r.require("photo_systematic_deg"), "photo_systematic_deg"), 0.0, {}};
+    if (!(c.photos->systematic_deg >= 0)) throw InputError(r.where(), "condition photo_systematic_deg must be >= 0");
+  } else {
+    c.angle_deg = r.number(r.require("angle_deg"), "angle_deg");
+    c.uncertainty_deg = r.number("uncertainty_deg");
+  }
   c.weight = r.number("weight", 1.0);
   struct Extra {
     const char* value_key;
@@ -379,7 +389,11 @@ CampaignSpec load_campaign(const std::filesystem::path& file) {
   s.experiment = read_experiment(top.subtable("experiment"), fname, top.where(*camp));
   s.parameters = read_array_of_tables(top, "parameter", [&](const toml::table& t, std::size_t i) { return read_parameter(t, fname, i); });
   s.design = read_design(top.subtable("design"), fname);
-  s.conditions = read_array_of_tables(top, "condition", [&](const toml::table& t, std::size_t i) { return read_condition(t, fname, i); });
+  s.conditions = read_array_of_tables(top, "condition", [&](const toml::table& t, std::size_t i) {
+    Condition c = read_condition(t, fname, i);
+    if (c.photos) measure_condition_photos(c, file.parent_path(), {fname, static_cast<int>(t.source().begin.line), 0});
+    return c;
+  });
   s.answer = read_answer(top.subtable("answer"), fname);
   top.reject_unknown();
   check_whole(s, {fname, 1, 0});

@@ -9,6 +9,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace grancal::campaign {
 
 // One parameter to fit: a case key (e.g. "materials.pair.particle.particle.mu"), and keys
@@ -45,13 +47,24 @@ struct ExtraObservable {
   double uncertainty_deg = 0.0;
 };
 
-// A test condition: a drum speed and the angle measured there.
+// Photos (or a video) of the real drum that give a condition's angle (photo_condition.hpp):
+// the frames' mean angle, uncertainty sqrt(stderr^2 + systematic_deg^2).
+struct PhotoSource {
+  std::string photos;           // glob as written, resolved against the campaign's folder
+  std::string video;            // or a video file, likewise
+  double systematic_deg = 0.0;  // photo_systematic_deg: stated per-photo systematic error
+  double stderr_deg = 0.0;      // frame-to-frame standard error of the mean (measured)
+  nlohmann::json record;        // the measurement (photo::to_json): which photos gave which value
+};
+
+// A test condition: a drum speed and the angle measured there (given, or from photos).
 struct Condition {
   double rpm = 0.0;
   double angle_deg = 0.0;
   std::optional<double> uncertainty_deg;  // 1-sigma of the measured angle
   double weight = 1.0;
   std::vector<ExtraObservable> extra;     // upper_angle_deg / lower_angle_deg with their uncertainties
+  std::optional<PhotoSource> photos;
 };
 
 // Observables a run gives and a condition may measure: 0 the mean dynamic angle, 1 the upper

@@ -136,6 +136,13 @@ nlohmann::json write_answer(const CampaignSpec& spec, const std::vector<RunRecor
                      {"parameters", spec.parameter_names()}, {"runs", runs.size()}, {"grancal_version", GRANCAL_VERSION}};
   for (const Parameter& p : spec.parameters)
     doc["campaign"]["parameter_keys"][p.name] = p.key;
+  for (const Condition& c : spec.conditions) {  // which photos gave which measured angle
+    if (!c.photos) continue;
+    doc["campaign"]["photo_conditions"].push_back(
+        {{"rpm", c.rpm}, {"photos", c.photos->photos}, {"video", c.photos->video}, {"angle_deg", c.angle_deg},
+         {"stderr_deg", c.photos->stderr_deg}, {"systematic_deg", c.photos->systematic_deg},
+         {"uncertainty_deg", c.uncertainty_deg.value_or(0.0)}, {"measurement", c.photos->record}});
+  }
   doc["analysis"] = analyse_campaign(spec, runs);
   write_file_atomically(out / "calibration.json", doc.dump(2) + "\n");
   return doc["analysis"];

@@ -6,6 +6,10 @@
 
 #include "grancal/core/error.hpp"
 #include "test_util.hpp"
+#include "unit/photo/rendered_photo.hpp"
+
+#include <cmath>
+#include <opencv2/imgcodecs.hpp>
 
 namespace grancal::campaign {
 namespace {
@@ -131,6 +135,51 @@ TEST(CampaignSpec, ReadsUpperAndLowerAnglesOfACondition) {
   std::string bad = synthetic_campaign();
   bad.replace(bad.find("angle_deg = 33.0"), 16, "angle_deg = 33.0\nlower_angle_deg = 30.0");
   EXPECT_NE(error_of(dir.write("b.toml", bad)).find("lower_uncertainty_deg"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace grancal::campaign
+
+namespace grancal::campaign {
+namespace {
+
+// Photos of beds at known angles give a condition's angle: the frames' mean, with
+// uncertainty sqrt(stderr^2 + systematic^2), and the record of each frame.
+TEST(CampaignSpec, ConditionAngleFromPhotos) {
+  ScratchDir dir("spec-photos");
+  std::filesystem::create_directories(dir.path() / "photos");
+  const std::vector<double> angles = {30.0, 32.0, 31.0, 33.0};
+  for (std::size_t k = 0; k < angles.size(); ++k) {
+    grancal::testing::PhotoScene s;
+    s.width = 400, s.height = 300, s.cx = 200, s.cy = 150, s.R = 120, s.grain_radius = 1.0, s.seed = k + 1;
+    s.surface = grancal::testing::plane_surface(angles[k], s.R);
+    ASSERT_TRUE(cv::imwrite((dir.path() / "photos" / ("p" + std::to_string(k) + ".png")).string(), grancal::testing::render_photo(s)));
+  }
+  std::string text = synthetic_campaign();
+  text.replace(text.find("angle_deg = 33.0\nuncertainty_deg = 0.5"), 38, "photos = \"photos/*.png\"\nphoto_systematic_deg = 0.4");
+  const CampaignSpec s = load_campaign(dir.write("c.toml", text));
+  const Condition& c = s.conditions[0];
+  ASSERT_TRUE(c.photos);
+  EXPECT_NEAR(c.angle_deg, 31.5, 0.5);
+  EXPECT_GT(c.photos->stderr_deg, 0.2);  // the exact angles' s.e. is 0.65 deg
+  EXPECT_NEAR(*c.uncertainty_deg, std::hypot(c.photos->stderr_deg, 0.4), 1e-12);
+  ASSERT_EQ(c.photos->record["frames"].size(), 4u);
+  EXPECT_NE(c.photos->record["frames"][2]["source"].get<std::string>().find("p2.png"), std::string::npos);
+  EXPECT_NEAR(c.photos->record["frames"][2]["angle_deg"].get<double>(), 31.0, 0.5);
+  EXPECT_DOUBLE_EQ(c.photos->record["angle_deg"]["mean"].get<double>(), c.angle_deg);
+
+  // a glob that matches nothing, photos with angle_deg, and no systematic: errors at the condition
+  std::string none = text;
+  none.replace(none.find("photos/*.png"), 12, "photos/*.jpg");
+  const std::string msg = error_of(dir.write("none.toml", none));
+  EXPECT_NE(msg.find("matches no file"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("none.toml:"), std::string::npos) << msg;
+  std::string both = text;
+  both.replace(both.find("photo_systematic_deg = 0.4"), 26, "photo_systematic_deg = 0.4\nangle_deg = 30");
+  EXPECT_NE(error_of(dir.write("both.toml", both)).find("give neither"), std::string::npos);
+  std::string bare = text;
+  bare.replace(bare.find("photo_systematic_deg = 0.4"), 26, "");
+  EXPECT_NE(error_of(dir.write("bare.toml", bare)).find("photo_systematic_deg"), std::string::npos);
 }
 
 }  // namespace
