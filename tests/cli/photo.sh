@@ -13,7 +13,8 @@ python3 - "$tmp/out.json" <<'PY'
 import json, sys
 j = json.load(open(sys.argv[1]))
 a = j["angle_deg"]
-assert a["frames"] == 1 and abs(a["mean"] - 32.0) < 0.5, a
+assert j["schema_version"] == 2 and a["frames"] == 1 and abs(a["mean"] - 32.0) < 0.5, a
+assert abs(a["upper"] - 32.0) < 1.5 and abs(a["lower"] - 32.0) < 1.5, a
 assert abs(j["chord_angle_deg"]["mean"] - 32.0) < 0.5, j["chord_angle_deg"]
 assert j["high_side"] == "right" and j["frames"][0]["status"] == "ok", j["frames"][0]
 assert abs(j["drum"]["x_px"] - 268) < 1.5 and abs(j["drum"]["r_px"] - 160) < 1.5, j["drum"]

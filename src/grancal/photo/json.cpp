@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "grancal/core/constants.hpp"
+
 namespace grancal::photo {
 
 namespace {
@@ -43,10 +45,12 @@ nlohmann::json to_json(const FrameResult& r) {
 
 nlohmann::json to_json(const PhotoSeries& s) {
   nlohmann::json j;
-  j["angle_deg"] = to_json(s.angle);
+  j["schema_version"] = output_schema_version;  // docs/OUTPUTS.md
+  j["angle_deg"] = to_json(s.angle);  // with analyze's keys for upper and lower (docs/OUTPUTS.md)
+  j["angle_deg"]["upper"] = number(s.upper.mean);
+  j["angle_deg"]["lower"] = number(s.lower.mean);
+  j["angle_deg"]["upper_lower_mean"] = number(0.5 * (s.upper.mean + s.lower.mean));
   j["chord_angle_deg"] = to_json(s.chord);
-  j["upper_deg"] = to_json(s.upper);
-  j["lower_deg"] = to_json(s.lower);
   j["curvature_normalized"] = to_json(s.curvature_normalized);
   j["fill_fraction"] = to_json(s.fill);
   std::size_t skipped = 0;
