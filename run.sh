@@ -6,6 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 bash scripts/deps.sh
+bash scripts/assets.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGRANCAL_BUILD_TESTS=OFF >/dev/null
 cmake --build build -j"$(nproc)" --target grancal_cli
 ./build/bin/grancal run examples/sugar-drum.toml --out runs/sugar-drum "$@"

@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 bash scripts/deps.sh
+bash scripts/assets.sh
 cmake -S . -B build-test -DCMAKE_BUILD_TYPE=Release -DGRANCAL_WERROR=ON -DGRANCAL_BUILD_TESTS=ON >/dev/null
 cmake --build build-test -j"$(nproc)"
 cd build-test

@@ -8,12 +8,17 @@ GRANCAL_PACKAGES=(
   libeigen3-dev libnlopt-cxx-dev libopenmpi-dev openmpi-bin
   libsqlite3-dev sqlite3 libpng-dev zlib1g-dev libgtest-dev libgmock-dev libbenchmark-dev
   python3-vtk9
+  chromium
   ${GRANCAL_EXTRA_PACKAGES:-}
 )
 missing=()
 for p in "${GRANCAL_PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+# node and npm install the report pages' assets (scripts/assets.sh); a node from elsewhere
+# (e.g. NodeSource, which bundles npm) is fine, so these go by the commands.
+command -v node >/dev/null || missing+=(nodejs)
+command -v npm >/dev/null || missing+=(npm)
 if [ ${#missing[@]} -gt 0 ]; then
   echo "grancal: installing missing Debian packages: ${missing[*]}"
   SUDO=""

@@ -38,3 +38,9 @@ foreach(t IN LISTS cli_tests)
   add_test(NAME cli.${tname} COMMAND bash ${t} $<TARGET_FILE:grancal_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(cli.${tname} PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
+
+# Browser test of the report pages: headless Chromium (Debian) driven by playwright-core
+# (npm, scripts/assets.sh); screenshots of each page land in build-test/tests/browser/.
+add_test(NAME browser.report COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/browser/report.sh $<TARGET_FILE:grancal_cli>
+         ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
+set_tests_properties(browser.report PROPERTIES LABELS browser TIMEOUT 300)

@@ -1,6 +1,7 @@
 // `grancal calibrate CAMPAIGN --out DIR [--resume]`: runs a friction calibration campaign
 // (design of experiments over drum runs) and writes its answer. Under `mpirun -np N` rank 0
 // coordinates and the other ranks run the jobs.
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fmt/format.h>
@@ -13,8 +14,34 @@
 #include "grancal/core/log.hpp"
 #include "grancal/drum/dry_run.hpp"
 #include "grancal/spec/case.hpp"
+#include "grancal/report/campaign_page.hpp"
 
 namespace grancal::cli {
+namespace {
+
+// Rewrites OUT/report.html as runs finish (at most once a second, and always at the end), so
+// that the page doubles as a progress page. A page that cannot be written is a warning only.
+auto progress_page() {
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>();
+  return [last](const campaign::CampaignSpec& spec, const std::filesystem::path& out, const campaign::Progress& p, bool complete) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!complete && now - *last < std::chrono::seconds(1)) return;
+    *last = now;
+    report::CampaignContext ctx;
+    for (const campaign::Condition& c : spec.conditions) ctx.measured.push_back({c.rpm, c.angle_deg, c.uncertainty_deg.value_or(0.0)});
+    ctx.total = p.total;
+    ctx.running = p.running;
+    ctx.complete = complete;
+    try {
+      const auto page = report::write_campaign_page(out, ctx);
+      if (complete) log::info("report: {}", page.string());
+    } catch (const std::exception& e) {
+      log::warn("report page not written: {}", e.what());
+    }
+  };
+}
+
+}  // namespace
 
 namespace {
 
@@ -106,6 +133,7 @@ void add_calibrate_command(CLI::App& app) {
       dry_run(*opts);
       return;
     }
+    opts->on_progress = progress_page();
     const int rc = campaign::calibrate(*opts);
     if (rc != 0) std::exit(rc);
   });

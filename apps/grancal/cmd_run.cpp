@@ -11,7 +11,9 @@
 #include "grancal/core/atomic_file.hpp"
 #include "grancal/core/error.hpp"
 #include "grancal/drum/dry_run.hpp"
+#include "grancal/core/log.hpp"
 #include "grancal/drum/run.hpp"
+#include "grancal/report/run_page.hpp"
 #include "grancal/spec/case.hpp"
 
 namespace grancal::cli {
@@ -78,6 +80,18 @@ void print_summary(const std::filesystem::path& path) {
   if (j.contains("settled_bed")) std::printf("  settled bed: %s\n", j["settled_bed"].get<std::string>().c_str());
 }
 
+// The run's page, also for a run that failed or was interrupted; never fails the run.
+void write_page(const std::filesystem::path& dir, const std::string& failure = "") {
+  try {
+    report::RunPageOptions o;
+    o.failure = failure;
+    const auto page = report::write_run_page(dir, o);
+    std::printf("  report: %s\n", page.string().c_str());
+  } catch (const std::exception& e) {
+    log::warn("report page not written: {}", e.what());
+  }
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app) {
@@ -124,13 +138,23 @@ void add_run_command(CLI::App& app) {
     if (!ro.resume) write_file_atomically(ro.out_dir / "case.toml", spec::to_toml(spec));
     std::signal(SIGINT, on_interrupt);
     std::signal(SIGTERM, on_interrupt);
-    const drum::RunResult r = drum::run_drum(setup, ro);
+    drum::RunResult r;
+    try {
+      r = drum::run_drum(setup, ro);
+    } catch (const std::exception& e) {
+      write_page(ro.out_dir, e.what());
+      throw;
+    }
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
-    if (r.interrupted) throw Error("run interrupted; resume with: grancal run --resume " + ro.out_dir.string());
+    if (r.interrupted) {
+      write_page(ro.out_dir);
+      throw Error("run interrupted; resume with: grancal run --resume " + ro.out_dir.string());
+    }
     print_summary(r.summary);
     if (std::filesystem::exists(ro.out_dir / "snapshot.png"))
       std::printf("  snapshot: %s\n", (ro.out_dir / "snapshot.png").string().c_str());
+    write_page(ro.out_dir);
   });
 }
 

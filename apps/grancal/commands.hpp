@@ -13,5 +13,6 @@ void add_calibrate_command(CLI::App& app);
 void add_synthetic_run_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_paraview_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace grancal::cli

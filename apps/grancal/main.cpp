@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   grancal::cli::add_synthetic_run_command(app);
   grancal::cli::add_analyze_command(app);
   grancal::cli::add_paraview_command(app);
+  grancal::cli::add_report_command(app);
 
   try {
     app.parse(argc, argv);

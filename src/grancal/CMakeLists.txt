@@ -35,6 +35,11 @@ grancal_module(drum        grancal_spec grancal_sim grancal_analysis grancal_io 
 # calibration: the mathematics, then the campaign machinery around it
 grancal_module(calibration grancal_core Eigen3::Eigen NLopt::nlopt nlohmann_json::nlohmann_json)
 grancal_module(campaign    grancal_calibration grancal_spec SQLite::SQLite3 MPI::MPI_CXX nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+# reports: one self-contained HTML page per run folder and per campaign folder, with the
+# plotting library (Vega, Vega-Lite, vega-embed from node_modules/) inlined (docs/REPORTS.md)
+grancal_module(report      grancal_campaign grancal_io nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+include(${PROJECT_SOURCE_DIR}/cmake/report_assets.cmake)
+grancal_report_assets(grancal_report)
 
 get_property(modules GLOBAL PROPERTY GRANCAL_MODULES)
 add_library(grancal INTERFACE)

@@ -428,6 +428,31 @@ json factorial_analysis(const std::vector<Observation>& obs, const Problem& p) {
   return out;
 }
 
+// Maps of the surrogate over the plane of two parameters, one per measurement: the predicted
+// angle and the misfit z = (mu - m) / sqrt(u^2 + var) on a map_grid x map_grid grid within
+// the bounds (values in row-major order, the first parameter slowest). Null for dims != 2.
+json surrogate_maps(const GaussianProcess& gp, const std::vector<Measurement>& meas, const Problem& p) {
+  if (p.dims != 2) return nullptr;
+  constexpr int map_grid = 25;
+  std::vector<std::vector<double>> axes(2);
+  for (std::size_t k = 0; k < 2; ++k)
+    for (int i = 0; i < map_grid; ++i)
+      axes[k].push_back(p.bounds[k].first + (p.bounds[k].second - p.bounds[k].first) * i / (map_grid - 1));
+  json per = json::array();
+  for (std::size_t c = 0; c < meas.size(); ++c) {
+    std::vector<double> predicted, misfit;
+    for (double a : axes[0])
+      for (double b : axes[1]) {
+        const GpPrediction pr = gp.predict(surrogate_input({a, b}, meas[c].condition));
+        predicted.push_back(pr.mean);
+        misfit.push_back((pr.mean - meas[c].angle) / std::sqrt(p.scales[c] * p.scales[c] + pr.variance));
+      }
+    per.push_back({{"condition", meas[c].condition}, {"measured", meas[c].angle}, {"predicted", predicted}, {"misfit", misfit}});
+  }
+  return {{"parameters", p.names}, {"axes", {{p.names[0], axes[0]}, {p.names[1], axes[1]}}},
+          {"order", "first parameter slowest"}, {"per_condition", per}};
+}
+
 }  // namespace
 
 nlohmann::json analyse(const std::vector<Observation>& obs, const std::vector<Measurement>& meas,
@@ -450,6 +475,7 @@ nlohmann::json analyse(const std::vector<Observation>& obs, const std::vector<Me
                                   "the closest compromise",
                                   opt.coverage_sigma));
   answer["factorial"] = factorial_analysis(obs, p);
+  answer["maps"] = surrogate_maps(gp, meas, p);
   answer["notes"] = p.notes;
   return answer;
 }

@@ -44,6 +44,9 @@ struct AnswerOptions {
 //       points, contains_best}, the grid points agreeing with every measurement;
 //   factorial: per condition {condition, runs, main_effects {name: [[level, mean], ...]},
 //       anova [rows]} where the observations at that condition form a full factorial;
+//   maps: for two parameters, {parameters, axes {name: [...]}, per_condition [{condition,
+//       measured, predicted [...], misfit [...]}]}, the surrogate's predicted angle and misfit
+//       (pred - meas) / sqrt(u^2 + var_pred) on a 25 x 25 grid (first parameter slowest); else null;
 //   notes: warnings (e.g. extrapolation).
 // Throws ParameterError on inconsistent input.
 nlohmann::json analyse(const std::vector<Observation>& obs, const std::vector<Measurement>& meas,

@@ -65,13 +65,19 @@ Setup prepare(const CalibrateOptions& o) {
   return {std::move(spec), out, std::move(store)};
 }
 
-int finish(const Setup& s, const CampaignDriver& driver, bool analyse) {
+int finish(const Setup& s, const CampaignDriver& driver, const CalibrateOptions& o) {
   const Progress p = driver.progress();
-  if (analyse) {
-    const nlohmann::json answer = write_answer(s.spec, s.store.runs(), s.out);
-    std::fputs(answer_table(s.spec, answer).c_str(), stdout);
-    log::info("wrote {} and {}", (s.out / "calibration.json").string(), (s.out / "runs.csv").string());
+  if (o.analyse) {
+    try {
+      const nlohmann::json answer = write_answer(s.spec, s.store.runs(), s.out);
+      std::fputs(answer_table(s.spec, answer).c_str(), stdout);
+      log::info("wrote {} and {}", (s.out / "calibration.json").string(), (s.out / "runs.csv").string());
+    } catch (...) {
+      if (o.on_progress) o.on_progress(s.spec, s.out, p, true);  // the page says there is no answer
+      throw;
+    }
   }
+  if (o.on_progress) o.on_progress(s.spec, s.out, p, true);
   if (p.failed > 0) {
     log::warn("{} runs failed (see the runs table's message column); rerun them with --resume --retry-failed", p.failed);
     return 1;
@@ -91,6 +97,7 @@ int coordinate(const CalibrateOptions& o, const MpiSession& mpi) {
   }
   mpi.agree(true);
   CampaignDriver driver(setup->spec, setup->store, setup->out, o.retry_failed);
+  if (o.on_progress) driver.on_recorded([&] { o.on_progress(setup->spec, setup->out, driver.progress(), false); });
   if (mpi.active() && mpi.size() > 1) {
     try {
       run_mpi_coordinator(driver, mpi);
@@ -103,7 +110,7 @@ int coordinate(const CalibrateOptions& o, const MpiSession& mpi) {
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     run_local(driver, {executable(o), plan_slots(cores, o.jobs, threads, driver.jobs_left())});
   }
-  return finish(*setup, driver, o.analyse);
+  return finish(*setup, driver, o);
 }
 
 }  // namespace

@@ -3,6 +3,10 @@
 // continues the results store, executes the runs locally or under MPI, then writes the
 // answer (calibration.json, runs.csv) and prints its table.
 #include <filesystem>
+#include <functional>
+
+#include "grancal/campaign/campaign_spec.hpp"
+#include "grancal/campaign/driver.hpp"
 
 namespace grancal::campaign {
 
@@ -16,6 +20,10 @@ struct CalibrateOptions {
   bool analyse = true;              // write the answer at the end
   bool check_only = false;          // read and check the campaign (and the base case), run nothing
   std::filesystem::path executable; // empty: this binary (/proc/self/exe)
+  // Called on the coordinator after every recorded run and once at the end (complete = true,
+  // after the answer is written); `grancal calibrate` rewrites the campaign's report page.
+  std::function<void(const CampaignSpec& spec, const std::filesystem::path& out, const Progress& progress, bool complete)>
+      on_progress;
 };
 
 // Returns the process exit code (0 = every run succeeded; 1 = finished, some runs failed).

@@ -149,6 +149,7 @@ void CampaignDriver::record_run(SetState& s, std::size_t condition, RunRecord re
   }
   s.records[condition] = std::move(record);
   check_evaluated(s);
+  if (on_recorded_) on_recorded_();
 }
 
 void CampaignDriver::check_evaluated(SetState& s) {

@@ -4,6 +4,7 @@
 // process that owns the driver (the coordinator) writes the results store.
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -41,6 +42,8 @@ class CampaignDriver {
   int jobs_left() const;
   // How many jobs the executor runs at once (passed to the design).
   void set_parallel(int runs_at_once) { source_->set_parallel(runs_at_once); }
+  // Called after each run is recorded in the store (e.g. to rewrite the progress page).
+  void on_recorded(std::function<void()> callback) { on_recorded_ = std::move(callback); }
 
  private:
   struct SetState {
@@ -69,6 +72,7 @@ class CampaignDriver {
   int in_flight_ = 0;
   int beds_saved_ = 0;
   Progress progress_;
+  std::function<void()> on_recorded_;
 };
 
 }  // namespace grancal::campaign

@@ -155,6 +155,23 @@ Store Store::open_for_resume(const std::filesystem::path& file, const std::strin
   return store;
 }
 
+Store Store::open_read_only(const std::filesystem::path& file) {
+  if (!std::filesystem::exists(file)) throw Error("no results database at '" + file.string() + "'");
+  Store store(open_db(file, SQLITE_OPEN_READONLY), file);
+  try {
+    (void)store.parameter_names();
+  } catch (const std::exception&) {
+    throw Error("'" + file.string() + "' is not a grancal campaign database");
+  }
+  return store;
+}
+
+std::vector<std::string> Store::parameter_names() const {
+  return nlohmann::json::parse(meta_value(db_, "parameter_names")).get<std::vector<std::string>>();
+}
+
+std::string Store::campaign_name() const { return meta_value(db_, "campaign_name"); }
+
 Store::Store(Store&& other) noexcept : db_(other.db_), file_(std::move(other.file_)) { other.db_ = nullptr; }
 Store& Store::operator=(Store&& other) noexcept {
   if (this != &other) {

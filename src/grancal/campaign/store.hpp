@@ -44,6 +44,9 @@ class Store {
   // Opens an existing database to continue it. Throws grancal::Error, leaving the file
   // untouched, if it is not a campaign database or belongs to another campaign definition.
   static Store open_for_resume(const std::filesystem::path& file, const std::string& definition_hash);
+  // Opens an existing database to read it (reports), also while a campaign writes to it.
+  // Throws grancal::Error if it is missing or not a campaign database.
+  static Store open_read_only(const std::filesystem::path& file);
 
   Store(Store&& other) noexcept;
   Store& operator=(Store&& other) noexcept;
@@ -54,6 +57,8 @@ class Store {
   // Inserts (or replaces, for a retried run) one run, in one transaction.
   void record(const RunRecord& run);
   std::vector<RunRecord> runs() const;
+  std::vector<std::string> parameter_names() const;
+  std::string campaign_name() const;
   const std::filesystem::path& file() const { return file_; }
 
  private:

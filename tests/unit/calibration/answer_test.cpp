@@ -128,6 +128,42 @@ TEST_F(SyntheticAnswer, SurrogateQualityAndFactorialAnalysis) {
   }
 }
 
+TEST_F(SyntheticAnswer, MapsOfPredictionAndMisfitOverThePlane) {
+  const auto& maps = (*answer)["maps"];
+  ASSERT_TRUE(maps.is_object());
+  const auto mu = maps["axes"]["mu"].get<std::vector<double>>();
+  const auto mu_r = maps["axes"]["mu_r"].get<std::vector<double>>();
+  ASSERT_EQ(mu.size(), 25u);
+  ASSERT_EQ(mu_r.size(), 25u);
+  EXPECT_DOUBLE_EQ(mu.front(), 0.0);
+  EXPECT_DOUBLE_EQ(mu.back(), 1.0);
+  ASSERT_EQ(maps["per_condition"].size(), drum_speeds.size());
+  const std::size_t truth = 15 * 25 + 9;  // the node (0.625, 0.375), 0.005 from the true (0.62, 0.37)
+  for (const auto& c : maps["per_condition"]) {
+    const double rpm = c["condition"].get<double>();
+    const auto pred = c["predicted"].get<std::vector<double>>();
+    const auto z = c["misfit"].get<std::vector<double>>();
+    ASSERT_EQ(pred.size(), 625u);
+    ASSERT_EQ(z.size(), 625u);
+    // at a design node (0, 0) the surrogate reproduces the formula within its 0.5 deg LOO bound,
+    // far below the measurement there: z = (pred - meas) / sqrt(u^2 + var) is strongly negative
+    EXPECT_NEAR(pred[0], synthetic_angle(0.0, 0.0, rpm), 0.5);
+    EXPECT_LT(z[0], -10.0);
+    // next to the truth the prediction agrees with the measurement within its 0.3 deg sigma
+    EXPECT_LT(std::fabs(z[truth]), 1.0) << rpm;
+    EXPECT_NEAR(pred[truth], c["measured"].get<double>(), 0.3) << rpm;
+  }
+}
+
+TEST(Analyse, MapsOnlyForTwoParameters) {
+  std::vector<Observation> obs;
+  for (double mu : {0.0, 0.5, 1.0})
+    for (double rpm : {10.0, 30.0}) obs.push_back({{mu}, rpm, synthetic_angle(mu, 0.3, rpm), 0.05, 1});
+  AnswerOptions o;
+  o.parameter_names = {"mu"};
+  EXPECT_TRUE(analyse(obs, {{10, synthetic_angle(0.5, 0.3, 10), 0.3}}, o)["maps"].is_null());
+}
+
 TEST(Analyse, RejectsInconsistentInput) {
   const auto obs = factorial_campaign();
   auto meas = measurements();

@@ -1,0 +1,82 @@
+#include "grancal/report/campaign_page.hpp"
+
+#include <gtest/gtest.h>
+
+#include "grancal/campaign/job.hpp"
+#include "grancal/campaign/store.hpp"
+#include "grancal/core/error.hpp"
+#include "unit/report/test_util.hpp"
+
+namespace grancal::report {
+namespace {
+
+campaign::RunRecord record(int run, double rpm, std::vector<double> params, const std::string& status, double angle) {
+  campaign::RunRecord r;
+  r.run = run;
+  r.point = (run + 1) / 2;
+  r.rpm = rpm;
+  r.params = std::move(params);
+  r.status = status;
+  r.angle = {angle, 0.5, 0.1, angle + 1, angle - 1, 20};
+  r.regime = "rolling";
+  r.steady_from_s = 0.1;
+  r.wall_s = 1800;
+  r.grancal_version = "test";
+  if (status != "ok") r.message = "boom";
+  return r;
+}
+
+void make_store(const test::ScratchDir& d, const std::vector<campaign::RunRecord>& runs) {
+  campaign::Store s = campaign::Store::create(d.path() / "campaign.sqlite", "unit", "hash", {"rolling", "static"});
+  for (const auto& r : runs) s.record(r);
+}
+
+TEST(CampaignPage, RunsWithoutAnAnswerYetShowRunsProgressAndCost) {
+  test::ScratchDir d("campaign");
+  make_store(d, {record(1, 10, {0.1, 0.5}, "ok", 35.0), record(2, 30, {0.1, 0.5}, "ok", 36.5),
+                 record(3, 10, {0.9, 0.5}, "failed", 0)});
+  std::filesystem::create_directories(campaign::run_dir(d.path(), 1));
+  d.write("runs/run_0001/summary.json", R"({"threads": 3, "angle_deg": {"mean": 35.0, "stderr": 0.1}})");
+  const std::string h = campaign_page_html(d.path());
+  EXPECT_NE(h.find("there is no calibration.json"), std::string::npos);
+  EXPECT_NE(h.find("1 failed"), std::string::npos);
+  EXPECT_NE(h.find("<div class=\"value\">2.5 h</div>"), std::string::npos);  // CPU hours: (3 x 1800 + 1800 + 1800) s
+  EXPECT_EQ(h.find("http-equiv=\"refresh\""), std::string::npos);
+  const nlohmann::json plots = test::plots_of(h);
+  EXPECT_EQ(test::layer_values(plots["angle_speed"], "runs").size(), 2u);  // the successful runs
+  // run 1 has a folder and is linked; runs 2 and 3 have none and are not
+  EXPECT_NE(h.find("href=\"runs/run_0001/report.html\""), std::string::npos);
+  EXPECT_EQ(h.find("href=\"runs/run_0002/report.html\""), std::string::npos);
+}
+
+TEST(CampaignPage, InProgressThePageReloadsAndShowsTheMeasurements) {
+  test::ScratchDir d("progress");
+  make_store(d, {record(1, 10, {0.1, 0.5}, "ok", 35.0)});
+  CampaignContext ctx;
+  ctx.measured = {{10, 34.6, 0.5}, {30, 36.2, 0.5}};
+  ctx.total = 18;
+  ctx.running = 2;
+  const std::string h = campaign_page_html(d.path(), ctx);
+  EXPECT_NE(h.find("<meta http-equiv=\"refresh\" content=\"10\">"), std::string::npos);
+  EXPECT_NE(h.find("In progress: 1 of 18 runs finished, 2 running"), std::string::npos);
+  EXPECT_EQ(test::layer_values(test::plots_of(h)["angle_speed"], "measured").size(), 2u);
+  ctx.complete = true;
+  EXPECT_EQ(campaign_page_html(d.path(), ctx).find("http-equiv=\"refresh\""), std::string::npos);
+}
+
+TEST(CampaignPage, NoFinishedRunGivesAPageThatSaysSo) {
+  test::ScratchDir d("nothing");
+  make_store(d, {});
+  EXPECT_NE(campaign_page_html(d.path()).find("No run of this campaign has finished successfully"), std::string::npos);
+}
+
+TEST(CampaignPage, WritesThePagesOfRunFoldersThatLackOne) {
+  test::ScratchDir d("write");
+  make_store(d, {record(1, 10, {0.1, 0.5}, "ok", 35.0)});
+  d.write("runs/run_0001/summary.json", R"({"angle_deg": {"mean": 35.0, "stderr": 0.1}, "simulated_s": 1})");
+  EXPECT_EQ(write_campaign_page(d.path()), d.path() / "report.html");
+  EXPECT_TRUE(std::filesystem::exists(d.path() / "runs/run_0001/report.html"));
+}
+
+}  // namespace
+}  // namespace grancal::report
