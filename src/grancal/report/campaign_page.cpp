@@ -147,9 +147,11 @@ void set_status(Page& page, const CampaignFolder& f, const std::optional<Campaig
   const int done = count_status(f, "ok"), failed = count_status(f, "failed");
   const std::string failed_text = failed > 0 ? fmt::format("; {} failed (see the runs table)", failed) : "";
   if (ctx && !ctx->complete) {
-    page.set_status("warn", fmt::format("In progress: {} of {} runs finished, {} running{}. This page reloads itself every {} s.",
+    page.set_status("warn", fmt::format("In progress: {} of {} runs finished, {} running{}. This page reloads itself every {} s "
+                                        "(last written {}; if that is long ago, the campaign was stopped: grancal report "
+                                        "rewrites the page).",
                                         done + failed, ctx->total >= 0 ? std::to_string(ctx->total) : "?", ctx->running,
-                                        failed_text, ctx->refresh_s));
+                                        failed_text, ctx->refresh_s, utc_now_text()));
   } else if (done == 0) {
     page.set_status("bad", fmt::format("No run of this campaign has finished successfully ({} failed, {} unfinished): "
                                        "nothing to calibrate yet.", failed, f.unfinished));

@@ -1,7 +1,9 @@
 #include "grancal/report/html.hpp"
 
 #include <cctype>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fmt/format.h>
 #include <fstream>
 #include <sstream>
@@ -86,6 +88,15 @@ std::optional<std::string> png_data_uri(const std::filesystem::path& file) {
   const std::string bytes = s.str();
   if (bytes.size() < 8 || bytes.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return std::nullopt;
   return "data:image/png;base64," + base64(bytes);
+}
+
+std::string utc_now_text() {
+  const std::time_t t = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now());
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S UTC", &tm);
+  return buf;
 }
 
 std::string number_text(double v, int significant) {
@@ -267,7 +278,7 @@ std::string Page::render() const {
   out += "</head>\n<body>\n<header><h1>" + escape(title_) + "</h1><div class=\"sub\">" + escape(subtitle_) + "</div></header>\n<main>\n";
   if (!status_text_.empty()) out += "<div class=\"status " + status_kind_ + "\" id=\"status\">" + escape(status_text_) + "</div>\n";
   out += cards_html_ + body_;
-  out += "</main>\n<footer>written by grancal " GRANCAL_VERSION;
+  out += "</main>\n<footer>written by grancal " GRANCAL_VERSION " on " + utc_now_text();
   if (lib.available) out += "; plots: " + escape(lib.versions);
   out += "</footer>\n<script type=\"application/json\" id=\"grancal-plots\">" + json_script_safe(plots_.dump()) + "</script>\n";
   out += "<script>" + std::string(kScript) + "</script>\n</body>\n</html>\n";

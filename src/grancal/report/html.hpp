@@ -20,6 +20,7 @@ std::string json_script_safe(std::string_view json_text);
 std::optional<std::string> png_data_uri(const std::filesystem::path& file);
 
 std::string number_text(double v, int significant = 4);  // "-" for NaN
+std::string utc_now_text();                               // "2026-12-15 21:50:03 UTC"
 
 struct Cell {
   std::string html;
