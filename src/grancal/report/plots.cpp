@@ -92,7 +92,7 @@ json lines_plot(const std::vector<NamedSeries>& series, const std::string& y_tit
                        {"scale", {{"range", {"#1d4ed8", "#dc2626", "#059669", "#9333ea"}}}},
                        {"legend", {{"orient", "top"}, {"direction", "horizontal"}}}};
   json line = layer("series", values, {{"type", "line"}, {"strokeWidth", 1.6}},
-                    {{"x", t_axis("t")}, {"y", q("value", y_title, {{"axis", {{"format", ".3~g"}}}})}, {"color", colour}});
+                    {{"x", t_axis("t")}, {"y", q("value", y_title, {{"axis", {{"format", ".2~e"}}}})}, {"color", colour}});
   line["params"] = kZoom;
   spec["layer"].push_back(line);
   spec["layer"].push_back(layer("hover", values, {{"type", "point"}, {"opacity", 0}, {"size", 60}},
@@ -103,13 +103,13 @@ json lines_plot(const std::vector<NamedSeries>& series, const std::string& y_tit
   return spec;
 }
 
-json torque_plot(const std::vector<TimePoint>& torque, const std::optional<SteadyWindow>& steady_mean) {
+json torque_plot(const std::vector<TimePoint>& torque, const std::optional<SteadyWindow>& steady_mean, bool is_steady) {
   const std::string y_title = "drive torque (N m)";
   json spec = base();
-  if (steady_mean) add_window(spec, *steady_mean, y_title, false);
+  if (steady_mean) add_window(spec, *steady_mean, y_title, false, is_steady);
   const json values = time_values(torque, "torque");
   json line = layer("torque", values, {{"type", "line"}, {"color", "#059669"}, {"strokeWidth", 1.4}},
-                    {{"x", t_axis("t")}, {"y", q("torque", y_title, {{"axis", {{"format", ".3~g"}}}})}});
+                    {{"x", t_axis("t")}, {"y", q("torque", y_title, {{"axis", {{"format", ".2~e"}}}})}});
   line["params"] = kZoom;
   spec["layer"].push_back(line);
   spec["layer"].push_back(hover_layer(values, "torque", y_title));

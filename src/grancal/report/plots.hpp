@@ -30,7 +30,7 @@ struct NamedSeries {
 nlohmann::json lines_plot(const std::vector<NamedSeries>& series, const std::string& y_title, const std::string& colour_title);
 
 // Drive torque against time (layer "torque") and its steady mean ("mean").
-nlohmann::json torque_plot(const std::vector<TimePoint>& torque, const std::optional<SteadyWindow>& steady_mean);
+nlohmann::json torque_plot(const std::vector<TimePoint>& torque, const std::optional<SteadyWindow>& steady_mean, bool is_steady);
 
 // A campaign's runs for the angle-against-speed plot.
 struct RunPoint {

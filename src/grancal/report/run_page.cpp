@@ -198,8 +198,10 @@ void add_energy_section(Page& page, const RunFolder& f) {
     std::optional<SteadyWindow> w = steady_window(f);
     if (w) w->mean = num(f, {"mean_drive_torque_nm"}), w->stderr_ = 0.0;
     if (w && !std::isfinite(w->mean)) w.reset();
-    body += page.plot("torque", torque_plot(column_points(*f.series, t, {"drive_torque_nm"}), w),
-                      "Torque the drive applies to the drum against time; brown: its mean over the steady window.");
+    const bool steady = f.summary && f.summary->value("steady", false);
+    body += page.plot("torque", torque_plot(column_points(*f.series, t, {"drive_torque_nm"}), w, steady),
+                      steady ? "Torque the drive applies to the drum against time; brown: its mean over the steady window."
+                             : "Torque the drive applies to the drum against time; brown: its mean over the whole rotation.");
   }
   page.add_section("Energy and drive torque", body + "</div>", "energy");
 }
