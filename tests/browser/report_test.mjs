@@ -76,8 +76,11 @@ async function screenshot(page, file) {
   check(await marks(page, 'angle', 'band') === 1, 'run: angle plot: expected the mean +- s.e. band');
   check(await marks(page, 'energy', 'series') === 2, 'run: energy plot: expected 2 lines');
   check(await marks(page, 'torque', 'torque') === 1, 'run: torque plot: expected 1 line');
-  const rows = readCsv(path.join(work, 'run', 'series.csv')).filter((r) => r.angle_deg !== '').length;
-  check(await marks(page, 'angle', 'hover') === rows, `run: angle plot: expected ${rows} hover points (series.csv rows with an angle)`);
+  // one hover point per angle sample: angle.csv's rows (schema 2), else series.csv's rows with an angle
+  const angleCsv = path.join(work, 'run', fs.existsSync(path.join(work, 'run', 'angle.csv')) ? 'angle.csv' : 'series.csv');
+  const rows = readCsv(angleCsv).filter((r) => r.angle_deg !== '' && r.angle_deg !== 'nan').length;
+  check(rows > 5, `run: only ${rows} angle samples in ${angleCsv}`);
+  check(await marks(page, 'angle', 'hover') === rows, `run: angle plot: expected ${rows} hover points (${path.basename(angleCsv)})`);
   const status = await page.textContent('#status');
   check(/^Finished/.test(status), `run: status "${status}"`);
   check(await page.$$eval('figure.image img', (is) => is.every((i) => i.complete && i.naturalWidth > 0)), 'run: an image did not load');

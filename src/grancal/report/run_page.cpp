@@ -23,6 +23,7 @@ struct RunFolder {
   fs::path dir;
   std::optional<json> summary;
   std::optional<Columns> series;
+  std::optional<Columns> angles;  // angle.csv: every angle sample (schema 2), else series.csv's angle column
   std::optional<std::string> case_toml;
   std::optional<std::string> log;
   bool checkpoint = false;
@@ -37,9 +38,10 @@ RunFolder read_run_folder(const fs::path& dir) {
   } catch (const Error& e) {
     f.problems.push_back(e.what());
   }
-  if (fs::exists(dir / "series.csv")) {
+  for (const auto& [file, target] : {std::pair{"series.csv", &f.series}, std::pair{"angle.csv", &f.angles}}) {
+    if (!fs::exists(dir / file)) continue;
     try {
-      f.series = read_csv_columns(dir / "series.csv");
+      *target = read_csv_columns(dir / file);
     } catch (const Error& e) {
       f.problems.push_back(e.what());
     }
@@ -62,13 +64,30 @@ std::string text_at(const RunFolder& f, const char* key) {
 
 bool has_angle(const RunFolder& f) { return f.summary && std::isfinite(num(f, {"angle_deg.mean"})); }
 
+// The window the headline angle averages: window.from_s .. window.to_s (schema 2), else
+// steady_from_s .. the end (schema 1; from 0 when the run never became steady).
 std::optional<SteadyWindow> steady_window(const RunFolder& f) {
   if (!has_angle(f)) return std::nullopt;
-  double from = num(f, {"steady_from_s"});
-  const double to = num(f, {"simulated_s"});
-  if (!std::isfinite(from)) from = 0.0;  // not steady: the summary's mean is over every sample
+  double from = num(f, {"window.from_s", "steady_from_s"});
+  const double to = num(f, {"window.to_s", "simulated_s"});
+  if (!std::isfinite(from)) from = 0.0;
   if (!std::isfinite(to) || !(to > from)) return std::nullopt;
   return SteadyWindow{from, to, num(f, {"angle_deg.mean"}), num(f, {"angle_deg.stderr"})};
+}
+
+// Shade the window: a tested steady state (schema 1 and 2) or any named window (schema 2).
+bool window_is_chosen(const RunFolder& f) {
+  if (!f.summary) return false;
+  if (f.summary->value("steady", false)) return true;
+  const json* rule = find_at(*f.summary, "window.rule");
+  return rule != nullptr && rule->is_string() && rule->get<std::string>() != "insufficient_data";
+}
+
+std::string window_text(const RunFolder& f) {
+  if (!f.summary) return "";
+  const json* note = find_at(*f.summary, "window.note");
+  if (note != nullptr && note->is_string()) return note->get<std::string>();
+  return f.summary->value("steady", false) ? "the steady window" : "the angle never became steady: every sample";
 }
 
 std::vector<TimePoint> column_points(const Columns& c, const std::vector<double>& t, std::initializer_list<const char*> names) {
@@ -97,11 +116,9 @@ void set_status(Page& page, const RunFolder& f, const RunPageOptions& o) {
   } else {
     const bool steady = f.summary->value("steady", true);
     page.set_status(steady && lost_text.empty() ? "ok" : "warn",
-                    fmt::format("Finished: dynamic angle of repose {:.2f} ± {:.2f}° ({}){}", num(f, {"angle_deg.mean"}),
-                                num(f, {"angle_deg.stderr"}),
-                                steady ? "mean over the steady window, ± its standard error"
-                                       : "the angle never became steady: mean over all samples",
-                                lost_text));
+                    fmt::format("Finished: dynamic angle of repose {:.2f} ± {:.2f}° (mean over {}, ± its standard error{}){}",
+                                num(f, {"angle_deg.mean"}), num(f, {"angle_deg.stderr"}), window_text(f),
+                                steady ? "" : "; not a tested steady state", lost_text));
   }
 }
 
@@ -148,32 +165,37 @@ std::string json_value_text(const json& v) {
 
 void add_angle_section(Page& page, const RunFolder& f) {
   std::string body;
-  if (f.series && f.series->find({"time_s"}) != nullptr) {
-    const std::vector<double>& t = *f.series->find({"time_s"});
-    const std::optional<SteadyWindow> w = steady_window(f);
-    const bool steady = f.summary && f.summary->value("steady", false);
-    body += page.plot("angle", angle_time_plot(column_points(*f.series, t, {"angle_deg"}), w, steady),
-                      steady ? "Dynamic angle of repose of the free surface against time (blue). Shaded: the steady window "
-                               "over which the mean is taken; orange band: mean ± its standard error (block averaging). "
-                               "Drag to pan, scroll to zoom, hover for values."
-                             : "Dynamic angle of repose of the free surface against time (blue). The angle never became "
-                               "steady: the orange band is the mean over all samples ± its standard error. "
-                               "Drag to pan, scroll to zoom, hover for values.");
+  const Columns* source = f.angles && f.angles->find({"time_s"}) && f.angles->find({"angle_deg"}) ? &*f.angles
+                          : f.series && f.series->find({"time_s"}) ? &*f.series : nullptr;
+  if (source != nullptr) {
+    const std::vector<double>& t = *source->find({"time_s"});
+    const bool chosen = window_is_chosen(f);
+    body += page.plot("angle", angle_time_plot(column_points(*source, t, {"angle_deg"}), steady_window(f), chosen),
+                      fmt::format("Line-fit angle of the free surface against time (blue, every sample of {}). {}Orange "
+                                  "band: the mean ± its standard error (block averaging) over {}. Drag to pan, scroll to "
+                                  "zoom, hover for values.",
+                                  f.angles && source == &*f.angles ? "angle.csv" : "series.csv",
+                                  chosen ? "Shaded: the window the mean averages. " : "", escape(window_text(f))));
   } else {
-    body += "<p class=\"missing\">No series.csv: no angle against time to show.</p>";
+    body += "<p class=\"missing\">No angle.csv or series.csv: no angle against time to show.</p>";
   }
   if (f.summary && f.summary->contains("angle_deg") && (*f.summary)["angle_deg"].is_object()) {
     std::vector<std::pair<std::string, std::string>> rows;
     const json& a = (*f.summary)["angle_deg"];
     const std::pair<const char*, const char*> labels[] = {{"mean", "mean (deg)"}, {"stderr", "standard error (deg)"},
                                                           {"std", "standard deviation (deg)"}, {"upper", "upper angle (deg)"},
-                                                          {"lower", "lower angle (deg)"}, {"dynamic", "dynamic angle (deg)"},
-                                                          {"samples", "samples in the window"}, {"all_samples", "samples in all"}};
+                                                          {"lower", "lower angle (deg)"}, {"upper_lower_mean", "(upper + lower) / 2 (deg)"},
+                                                          {"dynamic", "dynamic angle (deg)"}, {"samples", "samples in the window"},
+                                                          {"block_size", "block size (samples)"}, {"all_samples", "samples in all"}};
     for (const auto& [k, label] : labels)
       if (a.contains(k)) rows.emplace_back(label, json_value_text(a[k]));
     for (auto it = a.begin(); it != a.end(); ++it)  // keys added later show too
       if (std::none_of(std::begin(labels), std::end(labels), [&](const auto& l) { return it.key() == l.first; }))
         rows.emplace_back(it.key(), json_value_text(*it));
+    if (const json* w = find_at(*f.summary, "window"); w != nullptr && w->is_object())
+      for (const char* k : {"rule", "from_s", "to_s", "note"})
+        if (w->contains(k)) rows.emplace_back(std::string("window ") + k, json_value_text((*w)[k]));
+    if (f.summary->contains("samples_total")) rows.emplace_back("samples in all", json_value_text((*f.summary)["samples_total"]));
     rows.emplace_back("steady from (s)", json_value_text(f.summary->value("steady_from_s", json())));
     rows.emplace_back("first avalanche (s)", json_value_text(f.summary->value("first_avalanche_s", json())));
     if (f.summary->contains("early_stopped")) rows.emplace_back("stopped early", json_value_text((*f.summary)["early_stopped"]));
@@ -194,14 +216,14 @@ void add_energy_section(Page& page, const RunFolder& f) {
   if (!ke.empty())
     body += page.plot("energy", lines_plot(ke, "kinetic energy (J)", "kinetic energy"),
                       "Kinetic energy of the particles against time, translational and rotational.");
-  if (f.series->find({"drive_torque_nm"}) != nullptr) {
+  if (f.series->find({"drive_torque_N_m", "drive_torque_nm"}) != nullptr) {
     std::optional<SteadyWindow> w = steady_window(f);
-    if (w) w->mean = num(f, {"mean_drive_torque_nm"}), w->stderr_ = 0.0;
+    if (w) w->mean = num(f, {"mean_drive_torque_N_m", "mean_drive_torque_nm"}), w->stderr_ = 0.0;
     if (w && !std::isfinite(w->mean)) w.reset();
-    const bool steady = f.summary && f.summary->value("steady", false);
-    body += page.plot("torque", torque_plot(column_points(*f.series, t, {"drive_torque_nm"}), w, steady),
-                      steady ? "Torque the drive applies to the drum against time; brown: its mean over the steady window."
-                             : "Torque the drive applies to the drum against time; brown: its mean over the whole rotation.");
+    const bool chosen = window_is_chosen(f);
+    body += page.plot("torque", torque_plot(column_points(*f.series, t, {"drive_torque_N_m", "drive_torque_nm"}), w, chosen),
+                      "Torque the walls exert on the bed about the axis against time; brown: its mean over " +
+                          escape(window_text(f)) + ".");
   }
   page.add_section("Energy and drive torque", body + "</div>", "energy");
 }
@@ -248,7 +270,8 @@ void add_regime(Page& page, const RunFolder& f) {
   const std::string regime = text_at(f, "regime");
   std::string body = regime.empty() ? "<p class=\"missing\">No regime in summary.json.</p>"
                                     : "<p class=\"statement\">Regime: <b>" + escape(regime) + "</b></p>";
-  const json* feats = find_at(*f.summary, "regime_features");
+  const json* feats = find_at(*f.summary, "features");
+  if (feats == nullptr) feats = find_at(*f.summary, "regime_features");  // schema 1
   if (feats != nullptr && feats->is_object()) {
     Table t({"feature", "value"});
     for (auto it = feats->begin(); it != feats->end(); ++it)

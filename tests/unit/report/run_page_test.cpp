@@ -44,6 +44,38 @@ TEST(RunPage, AFinishedRunShowsItsAngleSeriesAndWindow) {
   EXPECT_TRUE(std::filesystem::exists(d.path() / "report.html"));
 }
 
+// schema 2 (docs/OUTPUTS.md): the window is named, every angle sample is in angle.csv, the
+// torque is in N_m and the regime's features under "features"
+TEST(RunPage, ASchemaTwoFolderUsesItsWindowAndAngleSeries) {
+  test::ScratchDir d("schema2");
+  nlohmann::json s = nlohmann::json::parse(kSummary);
+  s.erase("regime_features");
+  s.erase("mean_drive_torque_nm");
+  s["schema_version"] = 2;
+  s["steady"] = false;
+  s["steady_from_s"] = nullptr;
+  s["window"] = {{"rule", "first_avalanche_plus_settle"}, {"from_s", 0.015}, {"to_s", 0.045}, {"samples", 3},
+                 {"note", "from the first avalanche + 0.1 s"}};
+  s["mean_drive_torque_N_m"] = 0.0021;
+  s["features"] = {{"resting_share", 0.25}};
+  d.write("summary.json", s.dump());
+  d.write("series.csv", "time_s,kinetic_translational_j,kinetic_rotational_j,contacts,drive_torque_N_m,angle_deg\n"
+                        "0,1e-5,1e-6,100,0.002,\n0.02,2e-5,2e-6,110,0.0022,40.5\n0.04,2e-5,2e-6,110,0.0021,41\n");
+  d.write("angle.csv", "time_s,angle_deg,upper_deg\n0.005,39,40\n0.015,40,41\n0.025,41,42\n0.035,42,43\n0.045,41,42\n0.055,40,41\n");
+  const std::string h = run_page_html(d.path());
+  EXPECT_NE(h.find("mean over from the first avalanche + 0.1 s"), std::string::npos);
+  EXPECT_NE(h.find("resting_share"), std::string::npos);
+  const nlohmann::json plots = test::plots_of(h);
+  EXPECT_EQ(test::layer_values(plots["angle"], "angle").size(), 6u);  // angle.csv, not series.csv
+  const nlohmann::json band = test::layer_values(plots["angle"], "band");
+  ASSERT_EQ(band.size(), 1u);
+  EXPECT_DOUBLE_EQ(band[0]["t0"].get<double>(), 0.015);
+  EXPECT_DOUBLE_EQ(band[0]["t1"].get<double>(), 0.045);
+  EXPECT_EQ(test::layer_values(plots["angle"], "window").size(), 1u);  // a named window is shaded
+  EXPECT_EQ(test::layer_values(plots["torque"], "torque").size(), 3u);
+  EXPECT_DOUBLE_EQ(test::layer_values(plots["torque"], "mean")[0]["mean"].get<double>(), 0.0021);
+}
+
 TEST(RunPage, AnInterruptedRunSaysSoAndShowsWhatExists) {
   test::ScratchDir d("interrupted");
   d.write("checkpoint.bin", "x");
@@ -69,7 +101,7 @@ TEST(RunPage, AnOlderSummaryWithoutTheAngleStillGivesAPage) {
   d.write("summary.json", R"({"particles": 10, "angle_deg": null, "regime": null})");
   const std::string h = run_page_html(d.path());
   EXPECT_NE(h.find("Finished, but no angle of repose was measured"), std::string::npos);
-  EXPECT_NE(h.find("No series.csv"), std::string::npos);
+  EXPECT_NE(h.find("No angle.csv or series.csv"), std::string::npos);
 }
 
 TEST(WriteReport, RefusesAFolderThatIsNeitherARunNorACampaign) {
