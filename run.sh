@@ -8,6 +8,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 bash scripts/deps.sh
+bash scripts/assets.sh
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DGRANCAL_BUILD_TESTS=OFF >/dev/null
 cmake --build build -j"$(nproc)" --target grancal_cli
 if [ -f runs/sugar-drum/checkpoint.bin ]; then

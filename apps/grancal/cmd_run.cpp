@@ -14,6 +14,7 @@
 #include "grancal/core/run_failed.hpp"
 #include "grancal/core/log.hpp"
 #include "grancal/drum/run.hpp"
+#include "grancal/report/run_page.hpp"
 #include "grancal/spec/case.hpp"
 
 namespace grancal::cli {
@@ -148,6 +149,18 @@ void print_summary(const std::filesystem::path& path) {
   if (j.contains("settled_bed")) std::printf("  settled bed: %s\n", j["settled_bed"].get<std::string>().c_str());
 }
 
+// The run's page, also for a run that failed or was interrupted; never fails the run.
+void write_page(const std::filesystem::path& dir, const std::string& failure = "") {
+  try {
+    report::RunPageOptions o;
+    o.failure = failure;
+    const auto page = report::write_run_page(dir, o);
+    std::printf("  report: %s\n", page.string().c_str());
+  } catch (const std::exception& e) {
+    log::warn("report page not written: {}", e.what());
+  }
+}
+
 }  // namespace
 
 void add_run_command(CLI::App& app) {
@@ -206,23 +219,29 @@ void add_run_command(CLI::App& app) {
       r = drum::run_drum(setup, ro);
       std::signal(SIGINT, SIG_DFL);
       std::signal(SIGTERM, SIG_DFL);
-    } catch (...) {
+    } catch (const std::exception& e) {
       // a run that fails leaves the folder as it found it: gone if it made it, else without
-      // the outputs it wrote (a resumed run keeps its checkpoint and outputs)
+      // the outputs it wrote; a resumed run keeps its checkpoint and outputs, and its page
+      // says why it failed
       std::signal(SIGINT, SIG_DFL);
       std::signal(SIGTERM, SIG_DFL);
       std::error_code ec;
       if (created) std::filesystem::remove_all(ro.out_dir, ec);
       else if (!ro.resume) clear_run_outputs(ro.out_dir);
+      else write_page(ro.out_dir, e.what());
       throw;
     }
-    if (r.interrupted) throw Error("run interrupted; resume with: grancal run --resume " + ro.out_dir.string());
+    if (r.interrupted) {
+      write_page(ro.out_dir);
+      throw Error("run interrupted; resume with: grancal run --resume " + ro.out_dir.string());
+    }
     print_summary(r.summary);
     if (r.particles_left == 0)
       throw RunFailed("the run lost every particle (see the LOST warnings above): the bed left the drum; " +
                       r.summary.string() + " records it");
     if (std::filesystem::exists(ro.out_dir / "snapshot.png"))
       std::printf("  snapshot: %s\n", (ro.out_dir / "snapshot.png").string().c_str());
+    write_page(ro.out_dir);
   });
 }
 

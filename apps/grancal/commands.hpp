@@ -14,5 +14,6 @@ void add_synthetic_run_command(CLI::App& app);
 void add_analyze_command(CLI::App& app);
 void add_paraview_command(CLI::App& app);
 void add_photo_command(CLI::App& app);
+void add_report_command(CLI::App& app);
 
 }  // namespace grancal::cli
