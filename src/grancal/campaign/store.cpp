@@ -107,6 +107,9 @@ void set_durable_journal(sqlite3* db) {
   exec(db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL;");
 }
 
+// The parameter names of the meta table, checked (defined below with the other checked rows).
+std::vector<std::string> read_parameter_names(sqlite3* db, const std::filesystem::path& file);
+
 }  // namespace
 
 Store Store::create(const std::filesystem::path& file, const std::string& campaign_name, const std::string& definition_hash,
@@ -169,7 +172,7 @@ Store Store::open_read_only(const std::filesystem::path& file) {
 }
 
 std::vector<std::string> Store::parameter_names() const {
-  return nlohmann::json::parse(meta_value(db_, "parameter_names")).get<std::vector<std::string>>();
+  return read_parameter_names(db_, file_);
 }
 
 std::string Store::campaign_name() const { return meta_value(db_, "campaign_name"); }
@@ -190,7 +193,7 @@ namespace {
 
 // The JSON columns of a database someone may have edited or damaged: refused with the row
 // and what was expected, never with the JSON library's text.
-std::vector<std::string> parameter_names(sqlite3* db, const std::filesystem::path& file) {
+std::vector<std::string> read_parameter_names(sqlite3* db, const std::filesystem::path& file) {
   const std::string text = meta_value(db, "parameter_names");
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_array() && std::all_of(j.begin(), j.end(), [](const nlohmann::json& e) { return e.is_string(); }))
@@ -220,7 +223,7 @@ std::vector<double> parameter_values(const std::string& text, const std::vector<
 }  // namespace
 
 void Store::record(const RunRecord& r) {
-  const std::vector<std::string> names = parameter_names(db_, file_);
+  const std::vector<std::string> names = read_parameter_names(db_, file_);
   nlohmann::json params = nlohmann::json::object();
   for (std::size_t i = 0; i < r.params.size() && i < names.size(); ++i) params[names[i]] = r.params[i];
   exec(db_, "BEGIN IMMEDIATE");
@@ -258,7 +261,7 @@ void Store::record(const RunRecord& r) {
 }
 
 std::vector<RunRecord> Store::runs() const {
-  const std::vector<std::string> names = parameter_names(db_, file_);
+  const std::vector<std::string> names = read_parameter_names(db_, file_);
   Statement s(db_, R"sql(SELECT run, point, condition_rpm, parameters, status, angle_mean, angle_std, angle_stderr,
       angle_upper, angle_lower, angle_samples, regime, steady_from_s, wall_s, simulated_s, particles, lost_particles,
       bed_reused, message, grancal_version FROM runs ORDER BY run)sql");
