@@ -17,9 +17,12 @@ settle, rotate = map(float, re.search(r"settle: at most ([0-9.e+]+) steps .*rota
 work = float(re.search(r"work: at most ([0-9.e+]+) particle-steps", text).group(1))
 rate = float(re.search(r"\): ([0-9.e+]+) particle-steps/s", text).group(1))
 wall = float(re.search(r"estimated wall time: at most ([0-9.]+) s", text).group(1))
-# tiny.toml: settling.max_time_s 0.25 (+0.02 s relaxation after levelling), rotation 0.2 s;
-# dt is printed to 3 digits, hence 0.5 % (the exact arithmetic: tests/unit/drum/dry_run_test.cpp)
-assert abs(settle - (0.25 + 0.02) / dt) <= 5e-3 * settle + 1, (settle, dt)
+# tiny.toml: settling.max_time_s 0.25 at 1/100 of the stiffness (10 dt), then at most 0.05 s
+# at 1/10 (sqrt(10) dt) and 0.05 s at full stiffness (dt), +0.02 s relaxation after levelling;
+# rotation 0.2 s; dt is printed to 3 digits, hence 0.5 % (the exact arithmetic:
+# tests/unit/drum/dry_run_test.cpp)
+expected = 0.25 / (10 * dt) + 0.05 / (10 ** 0.5 * dt) + (0.05 + 0.02) / dt
+assert abs(settle - expected) <= 5e-3 * settle + 3, (settle, expected, dt)
 assert abs(rotate - 0.2 / dt) <= 5e-3 * rotate + 1, (rotate, dt)
 assert abs(work - (settle * placed + rotate * rotating)) <= 1e-3 * work, work
 assert rate > 0 and abs(wall - work / rate) <= 0.01 * wall + 1, (wall, work, rate)

@@ -5,6 +5,7 @@
 #include <omp.h>
 
 #include "grancal/drum/fill.hpp"
+#include "grancal/drum/settling.hpp"
 #include "grancal/sim/step.hpp"
 
 namespace grancal::drum {
@@ -18,7 +19,8 @@ RunEstimate estimate_run(const DrumSetup& setup, bool from_bed, bool settle_only
                    ? static_cast<std::int64_t>(std::llround(static_cast<double>(setup.particle_count) / DrumSetup::overfill_factor))
                    : setup.particle_count;
   const double dt = setup.timestep.dt;
-  if (!from_bed) e.settle_steps = std::ceil((setup.spec.settling.max_time_s + (setup.level_to_target ? 0.02 : 0.0)) / dt);
+  if (!from_bed) e.settle_steps = settle_steps_upper_bound(dt, setup.spec.settling.max_time_s, setup.spec.settling.stiffness_factor,
+                                                  setup.level_to_target);
   if (!settle_only) e.rotate_steps = std::ceil(setup.rotation_time / dt);
   e.particle_steps = e.settle_steps * static_cast<double>(e.placed) + e.rotate_steps * static_cast<double>(e.rotating);
 

@@ -28,6 +28,7 @@
 #include "grancal/drum/facet_warning.hpp"
 #include "grancal/drum/fill.hpp"
 #include "grancal/drum/outputs.hpp"
+#include "grancal/drum/settling.hpp"
 #include "grancal/sim/checkpoint.hpp"
 #include "grancal/sim/step.hpp"
 
@@ -87,10 +88,16 @@ struct RunCounters {
   std::int32_t vtk_index = 0;
   bool early_stopped = false;
   double last_angle = NAN;
+  std::int32_t settle_stage = 0;   // index into settle_stages()
+  double stage_start = 0.0;        // when the current settle stage began (settling clock)
+  double solid_fraction = 0.0;     // of the settled bed
+  std::int32_t placement = 0;      // Placement::Method of the fill
 };
 
 constexpr std::uint32_t checkpoint_magic = 0x47434350;  // "GCCP"
-constexpr std::uint32_t checkpoint_version = 3;  // 2: FlowSample holds mean_speed; 3: checksum
+// 2: FlowSample holds mean_speed; 3: checksum; 4: settle stages, solid fraction
+constexpr std::uint32_t checkpoint_version = 4;
+
 
 // RunCounters from a checkpoint's bytes, refused unless its enum and flags hold valid values
 // (any other byte in a bool is undefined behaviour).
@@ -104,6 +111,9 @@ RunCounters counters_from(BinaryReader& r) {
     throw Error(r.source() + ": damaged checkpoint: run phase " + std::to_string(phase));
   RunCounters c;
   std::memcpy(static_cast<void*>(&c), bytes.data(), sizeof c);
+  if (c.settle_stage < 0 || c.settle_stage > 3 || c.placement < 0 ||
+      c.placement > 1 || !std::isfinite(c.stage_start))
+    throw Error(r.source() + ": damaged checkpoint: settle stage or placement out of range");
   if (c.lost < 0 || c.levelled_away < 0 || c.vtk_index < 0 || !std::isfinite(c.settle_time))
     throw Error(r.source() + ": damaged checkpoint: negative or non-finite run counters");
   return c;
@@ -221,13 +231,22 @@ class DrumRun {
       log::info("fill: {} particles from the settled bed {}", state_.particles.size(), opt_.from_bed->string());
       c_.settled = true;
       c_.fill_fraction = settled_fill_fraction(setup_, state_.particles);
+      c_.solid_fraction = bed_solid_fraction(setup_, state_.particles);
       c_.phase = Phase::rotate;
       start_rotation();
       return;
     }
-    place_particles(setup_, state_);
-    log::info("fill: placed {} particles", state_.particles.size());
+    const Placement placed = place_particles(setup_, state_);
+    c_.placement = static_cast<std::int32_t>(placed.method);
+    if (placed.method == Placement::Method::loose_random)
+      log::info("fill: placed {} particles at random, loosely (solid fraction {:.2f}) below {:.4g} m above the axis",
+                state_.particles.size(), placed.solid_fraction, placed.top_height);
+    else
+      log::info("fill: placed {} particles on a lattice (too dense a fill for the loose random placement: solid fraction "
+                "{:.2f} of the drum)", state_.particles.size(), placed.solid_fraction);
     c_.phase = Phase::settle;
+    c_.settle_stage = 0;
+    c_.stage_start = state_.time;
   }
 
   // Runs steps of `model` until done(), checking for interrupts, losses and checkpoints.
@@ -261,26 +280,49 @@ class DrumRun {
     progress_.end_line();
   }
 
+  // Settles the fill in the stiffness stages of settle_stages(): the first until the kinetic
+  // energy per particle is below the case's threshold (at least 0.02 s, at most the case's
+  // max_time_s), each later one likewise for stage_min_s to stage_max_s.
   void settle() {
-    const Model model = resting_model(setup_);
     const double threshold = setup_.spec.settling.ke_per_particle_j;
     const double max_time = setup_.spec.settling.max_time_s;
-    const double min_time = std::min(0.02, max_time);
-    double next_check = state_.time + 1e-3;
-    advance(model, "settle", max_time, [&] { return c_.settled || state_.time >= max_time; },
-            [&] {
-              if (state_.time < next_check) return;
-              next_check = state_.time + 1e-3;
-              if (state_.time >= min_time && kinetic_energy_per_particle(state_) < threshold) c_.settled = true;
-            });
+    const std::vector<double> softening = settle_stages(setup_.spec.settling.stiffness_factor);
+    const auto stages = static_cast<std::int32_t>(softening.size());
+    bool fall_still = c_.settled, last_still = false;
+    while (c_.settle_stage < stages) {
+      const bool first = c_.settle_stage == 0;
+      const Model model = resting_model(setup_, softening[static_cast<std::size_t>(c_.settle_stage)]);
+      const double t_min = first ? std::min(first_stage_min_s, max_time) : c_.stage_start + stage_min_s;
+      const double t_max = first ? max_time : c_.stage_start + stage_max_s;
+      bool still = false;
+      double next_check = state_.time + 1e-3;
+      state_.forces_valid = false;  // the stiffness changed
+      advance(model, "settle", t_max, [&] { return still || state_.time >= t_max; },
+              [&] {
+                if (state_.time < next_check) return;
+                next_check = state_.time + 1e-3;
+                if (state_.time >= t_min && kinetic_energy_per_particle(state_) < threshold) still = true;
+              });
+      if (first) fall_still = c_.settled = still;
+      last_still = still;
+      ++c_.settle_stage;
+      c_.stage_start = state_.time;
+    }
+    state_.forces_valid = false;
+    const Model model = resting_model(setup_);
     if (setup_.level_to_target && !c_.levelled) level_bed(model);
     c_.settle_time = state_.time;
-    if (!c_.settled)
+    if (!fall_still)
       log::warn("settling: kinetic energy per particle {:.3g} J still above {:.3g} J after {:.3g} s; going on",
                 kinetic_energy_per_particle(state_), threshold, max_time);
+    else if (!last_still)
+      log::warn("settling: kinetic energy per particle {:.3g} J above {:.3g} J after the last stage ({:.3g} s); going on",
+                kinetic_energy_per_particle(state_), threshold, stage_max_s);
     c_.settled = true;
     c_.fill_fraction = settled_fill_fraction(setup_, state_.particles);
-    log::info("settle: {:.4g} s simulated, fill fraction of the settled bed {:.3f}", c_.settle_time, c_.fill_fraction);
+    c_.solid_fraction = bed_solid_fraction(setup_, state_.particles);
+    log::info("settle: {:.4g} s simulated, settled bed: fill fraction {:.3f}, solid fraction {:.3f}", c_.settle_time,
+              c_.fill_fraction, c_.solid_fraction);
     if (opt_.settle_only) return;
     c_.phase = Phase::rotate;
     start_rotation();
@@ -298,7 +340,7 @@ class DrumRun {
     c_.levelled_away = removed;
     log::info("fill: levelled the bed to fill fraction {:.3f}: removed {} of {} particles", setup_.target_fill_fraction, removed,
               state_.particles.size() + removed);
-    const double t_relax = state_.time + 0.02;
+    const double t_relax = state_.time + level_relax_s;
     advance(model, "settle", t_relax, [&] { return state_.time >= t_relax; }, [] {});
   }
 
@@ -375,6 +417,8 @@ class DrumRun {
     j["lost_particles"] = c_.lost;
     j["levelled_particles"] = c_.levelled_away;  // removed on purpose to meet the fill target
     j["fill_fraction"] = c_.fill_fraction;
+    j["solid_fraction"] = c_.solid_fraction;
+    j["fill_method"] = opt_.from_bed ? "bed" : (c_.placement == 0 ? "loose_random" : "lattice");
     j["settle_s"] = c_.settle_time;
     j["dt_s"] = ts.dt;
     j["rayleigh_time_s"] = ts.rayleigh_time;

@@ -12,6 +12,7 @@
 #include "grancal/core/error.hpp"
 #include "grancal/core/log.hpp"
 #include "grancal/drum/fill.hpp"
+#include "grancal/drum/settling.hpp"
 #include "grancal/mesh/drum_mesh.hpp"
 #include "grancal/mesh/facet_kinks.hpp"
 #include "grancal/mesh/mesh_query.hpp"
@@ -226,7 +227,8 @@ void check_budget(const spec::CaseSpec& c, const DrumSetup& s, const Limits& lim
                                                       "radius and the drum's size and units){}",
                                                       s.particle_count, limits.max_particles, force_hint));
   const double dt = s.scene.dt;
-  const double settle_steps = c.settling.max_time_s / dt, rotate_steps = s.rotation_time / dt;
+  const double settle_steps = settle_steps_upper_bound(dt, c.settling.max_time_s, c.settling.stiffness_factor, s.level_to_target),
+               rotate_steps = s.rotation_time / dt;
   if (!(settle_steps + rotate_steps <= limits.max_steps)) {
     const bool rotation = rotate_steps >= settle_steps;
     throw InputError(rotation ? c.rotation.where : c.settling.where,
@@ -328,8 +330,15 @@ DrumSetup make_setup(const spec::CaseSpec& c, const Limits& limits) {
   return s;
 }
 
-Model resting_model(const DrumSetup& s) {
+Model resting_model(const DrumSetup& s, double softening) {
+  if (!(softening > 0.0 && softening <= 1.0)) throw Error(fmt::format("resting_model: softening {} outside (0, 1]", softening));
   SceneSpec scene = s.scene;
+  // Young's moduli times f: the Rayleigh time t_R = pi R sqrt(rho/G) / (0.1631 nu + 0.8766)
+  // (PHYSICS.md) grows as f^(-1/2), and the step with it, so dt / t_R (the case's stability
+  // margin) is kept; the Hertz contact time grows as f^(-2/5), so a contact spans f^(1/10)
+  // times as many steps (0.63x at f = 1/100)
+  for (Material& m : scene.materials) m.youngs_modulus *= softening;
+  scene.dt = s.scene.dt / std::sqrt(softening);
   for (PlaneWall& p : scene.planes) p.spin = {};
   for (CylinderWall& cyl : scene.cylinders) cyl.spin = {};
   for (MeshWall& m : scene.meshes) m.motion = std::make_shared<const mesh::MeshMotion>(mesh::static_motion());

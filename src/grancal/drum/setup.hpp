@@ -73,7 +73,9 @@ std::uint64_t machine_memory_bytes();
 // Throws grancal::InputError (file:line of the offending key) or ParameterError.
 DrumSetup make_setup(const spec::CaseSpec& spec, const Limits& limits = {});
 // The model with the drum at rest (filling, settling) and turning (time 0 = rotation start).
-Model resting_model(const DrumSetup& setup);
+// softening < 1 scales every Young's modulus by it and the step by 1/sqrt(softening) (the
+// settling's soft stages, drum/run.cpp): the same dt over the Rayleigh time, fewer steps.
+Model resting_model(const DrumSetup& setup, double softening = 1.0);
 Model rotating_model(const DrumSetup& setup);
 
 // Drum torque about its axis from the wall loads of the turning walls: the torque the drive

@@ -179,6 +179,7 @@ struct TimestepSpec {
 struct SettlingSpec {
   double ke_per_particle_j = 0.0;  // settled once mean kinetic energy per particle is below
   double max_time_s = 1.0;         // give up waiting (and go on) after this time
+  double stiffness_factor = 0.01;  // Young's moduli times this in the first (soft) stage; 1 = no soft stages
   Where where;
   bool operator==(const SettlingSpec&) const = default;
 };

@@ -59,6 +59,7 @@ SettlingSpec read_settling(TableReader& root) {
   s.where = t.where();
   s.ke_per_particle_j = t.number("ke_per_particle_j", positive);
   s.max_time_s = t.number_or("max_time_s", s.max_time_s, positive);
+  s.stiffness_factor = t.number_or("stiffness_factor", s.stiffness_factor, unit_open_closed);
   t.finish();
   return s;
 }

@@ -171,6 +171,7 @@ void write_run(Writer& w, const CaseSpec& c) {
   w.table("settling");
   w.key("ke_per_particle_j", number(c.settling.ke_per_particle_j));
   w.key("max_time_s", number(c.settling.max_time_s));
+  w.key("stiffness_factor", number(c.settling.stiffness_factor));
   w.table("neighbor");
   w.key("skin_m", number(c.neighbor.skin_m));
   w.table("gravity");

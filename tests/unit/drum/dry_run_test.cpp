@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "drum_test_util.hpp"
+#include "grancal/spec/case.hpp"
 
 namespace grancal::drum {
 namespace {
@@ -15,7 +16,12 @@ TEST(DryRun, StepsParticleStepsAndWallTime) {
   const RunEstimate e = estimate_run(s, false, false, 1, 0.2);
   const double dt = s.timestep.dt;
   EXPECT_EQ(e.placed, s.particle_count);
-  EXPECT_DOUBLE_EQ(e.settle_steps, std::ceil((s.spec.settling.max_time_s + (s.level_to_target ? 0.02 : 0.0)) / dt));
+  // settling in stages (drum/settling.hpp): at 1/100 of the stiffness until max_time_s with
+  // 10 dt, then at most 0.05 s at 1/10 (sqrt(10) dt) and 0.05 s at full stiffness (dt), and
+  // the levelling's 0.02 s relaxation
+  ASSERT_DOUBLE_EQ(s.spec.settling.stiffness_factor, 0.01);
+  EXPECT_DOUBLE_EQ(e.settle_steps, std::ceil(s.spec.settling.max_time_s / (10.0 * dt)) + std::ceil(0.05 / (std::sqrt(10.0) * dt)) +
+                                       std::ceil(0.05 / dt) + (s.level_to_target ? std::ceil(0.02 / dt) : 0.0));
   EXPECT_DOUBLE_EQ(e.rotate_steps, std::ceil(s.rotation_time / dt));
   EXPECT_DOUBLE_EQ(e.particle_steps, e.settle_steps * static_cast<double>(e.placed) +
                                          e.rotate_steps * static_cast<double>(e.rotating));

@@ -43,7 +43,9 @@ TEST(CaseExamples, SugarDrumHasTheThesisValues) {
   EXPECT_EQ(c.fill.target, FillTarget::particle_count);
   EXPECT_EQ(c.fill.particle_count, 12000);
   EXPECT_NEAR(c.rotation.speed_rpm, 30.0, exact);
-  EXPECT_NEAR(c.rotation.run_time_s(), 1.5, exact);
+  EXPECT_NEAR(c.rotation.run_time_s(), 2.0, exact);
+  EXPECT_TRUE(c.early_stop.enabled);
+  EXPECT_NEAR(c.early_stop.standard_error_deg, 0.5, exact);
   EXPECT_EQ(c.timestep.rule, TimestepRule::explicit_dt);
   EXPECT_NEAR(c.timestep.dt_s, 1e-6, exact);
   EXPECT_EQ(c.info.seed, 15485863u);
