@@ -17,7 +17,7 @@ endfunction()
 
 grancal_module(core        fmt::fmt)
 # engine
-grancal_module(model       grancal_core)
+grancal_module(model       grancal_core grancal_mesh)  # mesh walls: their query and motion
 grancal_module(particles   grancal_core)
 grancal_module(contact     grancal_model)
 grancal_module(neighbor    grancal_particles grancal_contact OpenMP::OpenMP_CXX)

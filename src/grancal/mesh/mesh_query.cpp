@@ -157,6 +157,40 @@ void MeshQuery::find_contacts(const Vec3& centre, double radius, ContactBuffer& 
   resolve_hits(centre, radius, out);
 }
 
+double MeshQuery::distance_within(const Vec3& centre, double reach) const {
+  if (geometry_.empty() || !(reach > 0.0) || !isfinite(centre)) return reach;
+  for (int a = 0; a < 3; ++a)
+    if (centre[a] + reach < bounds_.lo[a] || centre[a] - reach > bounds_.hi[a]) return reach;
+  std::array<std::int32_t, 3> lo{}, hi{};
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = bin_coordinate(centre[a] - reach, a);
+    hi[a] = bin_coordinate(centre[a] + reach, a);
+  }
+  double best = reach;
+  for (std::int32_t k = lo[2]; k <= hi[2]; ++k)
+    for (std::int32_t j = lo[1]; j <= hi[1]; ++j)
+      for (std::int32_t i = lo[0]; i <= hi[0]; ++i) {
+        const std::size_t b = bin_index(i, j, k);
+        for (std::uint32_t s = bin_start_[b]; s < bin_start_[b + 1]; ++s) {
+          const std::uint32_t t = bin_triangles_[s];
+          const TriangleGeometry& g = geometry_[t];
+          if (std::abs(dot(centre - g.a, g.normal)) >= best) continue;  // its plane is farther already
+          best = std::min(best, norm(centre - closest_point_on_triangle(centre, g.a, g.b, g.c).point));
+        }
+      }
+  return best;
+}
+
+double MeshQuery::max_distance_from_line(const Vec3& point, const Vec3& axis) const {
+  double far = 0.0;
+  for (const TriangleGeometry& g : geometry_)
+    for (const Vec3& v : {g.a, g.b, g.c}) {
+      const Vec3 rel = v - point;
+      far = std::max(far, norm(rel - axis * dot(rel, axis)));
+    }
+  return far;
+}
+
 void MeshQuery::find_contacts_brute_force(const Vec3& centre, double radius, ContactBuffer& out) const {
   out.hits_.clear();
   out.contacts_.clear();

@@ -85,6 +85,12 @@ class MeshQuery {
   void find_contacts(const Vec3& centre, double radius, ContactBuffer& out) const;
   // Same result by testing every triangle (reference for tests; O(triangle count)).
   void find_contacts_brute_force(const Vec3& centre, double radius, ContactBuffer& out) const;
+  // Distance from the point to the nearest point of the mesh if that is below reach, else
+  // reach (the engine's clearance test: a sphere this far from every mesh cannot touch one
+  // until it or the mesh has moved that far).
+  double distance_within(const Vec3& centre, double reach) const;
+  // Largest distance of a vertex from the line through point along the unit vector axis.
+  double max_distance_from_line(const Vec3& point, const Vec3& axis) const;
 
   std::size_t triangle_count() const { return geometry_.size(); }
   double bin_size() const { return bin_size_; }

@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include "grancal/core/error.hpp"
+#include "grancal/mesh/mesh_query.hpp"
+#include "grancal/mesh/motion.hpp"
 
 namespace grancal {
 namespace {
@@ -89,6 +91,9 @@ Model compile_model(const SceneSpec& spec) {
     if (!w.query || !w.motion) throw ParameterError(what, "has no geometry or motion");
     require_wall_pairs(w.type, what);
     m.meshes.push_back(w);
+    const mesh::MeshMotion& motion = *w.motion;
+    m.meshes.back().max_wall_speed =
+        std::abs(motion.omega) * w.query->max_distance_from_line(motion.axis_point, motion.axis) + norm(motion.velocity);
   }
   return m;
 }

@@ -26,6 +26,9 @@ struct MeshWall {
   std::shared_ptr<const mesh::MeshQuery> query;
   std::shared_ptr<const mesh::MeshMotion> motion;
   int type = 0;
+  // Set by compile_model: the largest speed of any point of the mesh, |omega| times the
+  // farthest vertex's distance from the axis plus |v| (the clearance test of sim/forces.cpp).
+  double max_wall_speed = 0.0;
 };
 
 // Per particle, at most this many mesh contacts at once (all meshes together).
@@ -35,6 +38,7 @@ struct NeighborSettings {
   double skin = 0.0;     // Verlet skin [m]; 0 = the list is rebuilt whenever any particle moves
   int sort_every = 1;    // spatially re-sort the particle arrays every n-th rebuild (0 = never)
   bool rebuild_every_step = false;  // for verification: ignore the skin rule
+  bool mesh_clearance = true;       // skip mesh queries for particles that cannot reach a mesh (false: verification)
 };
 
 // Plain description of a scene, validated and compiled by compile_model().

@@ -128,10 +128,16 @@ inline void cylinder_contacts(const Model& model, State& s, int i, Accumulator& 
 // Particle i against every mesh wall. Each mesh contact is matched to the particle's contact
 // of the previous step on the same mesh with the closest normal direction (cos > 0.5), whose
 // history it continues; unmatched old contacts have ended.
+//
+// A particle whose clearance (MeshClearance) still holds cannot touch any mesh: it is
+// skipped. One that touches nothing is given its clearance: the distance to the nearest mesh
+// within R_i + max(skin, R_i), less R_i.
 template <RollingModel R, bool Limit>
 inline void mesh_contacts(const Model& model, State& s, int i, Accumulator& acc, ThreadScratch& sc, int first_wall,
-                          bool update_history) {
+                          bool update_history, double sweep_speed) {
   ParticleStore& p = s.particles;
+  MeshClearance& clear = s.mesh_clearance[static_cast<std::size_t>(i)];
+  if (clear.gap > 0.0 && norm(p.x[i] - clear.x) + sweep_speed * std::abs(s.time - clear.time) < clear.gap) return;
   MeshContactSlot* slots = &s.mesh_slots[static_cast<std::size_t>(i) * max_mesh_contacts];
   const int old_count = s.mesh_contact_count[i];
   bool used[max_mesh_contacts] = {};
@@ -168,6 +174,27 @@ inline void mesh_contacts(const Model& model, State& s, int i, Accumulator& acc,
   }
   for (int q = 0; q < count; ++q) slots[q] = sc.matched[q];
   s.mesh_contact_count[i] = static_cast<std::uint8_t>(count);
+  clear.gap = -1.0;
+  if (count > 0 || !model.neighbor.mesh_clearance) return;
+  const double margin = std::max(model.neighbor.skin, ri);
+  double gap = margin;
+  for (int m = 0; m < static_cast<int>(model.meshes.size()); ++m)
+    gap = std::min(gap, model.meshes[m].query->distance_within(s.mesh_poses[m].body_to_world.apply_inverse(p.x[i]), ri + margin) - ri);
+  clear = {p.x[i], s.time, gap};
+}
+
+// Resets the clearances when the particles or the mesh walls (their queries and motions)
+// are not those they were found for.
+void check_mesh_clearance(const Model& model, State& s) {
+  std::vector<const void*> key;
+  for (const MeshWall& w : model.meshes) {
+    key.push_back(w.query.get());
+    key.push_back(w.motion.get());
+  }
+  const auto n = static_cast<std::size_t>(s.particles.size());
+  if (key == s.mesh_clearance_key && s.mesh_clearance.size() == n) return;
+  s.mesh_clearance.assign(n, MeshClearance{});
+  s.mesh_clearance_key = std::move(key);
 }
 
 // ---- particle pairs ------------------------------------------------------------------
@@ -261,20 +288,36 @@ void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range&
   flush_batch<R, Limit>(model, s, sc, count, own, update_history);
 }
 
-// Splits the slots into nt ranges of about equal work (pair-list entries plus a share per
-// particle for its walls and integration).
-Range thread_range(const PairList& list, int n, int tid, int nt) {
+// The estimated work of each particle's slot, as a prefix sum (work[i] = the work of slots
+// [0, i)), from the list as built: its list entries (detection), those that touch (gather,
+// law, scatter), a wall candidate's wall tests, its integration. The weights are the shares
+// of a profile of the dense sugar bed on one thread (docs/PERFORMANCE.md), in units of one
+// list entry's detection.
+void estimate_work(const Model& model, State& s) {
+  constexpr double per_entry = 1.0, per_contact = 1.6, per_wall_candidate = 7.5, per_particle = 1.7;
+  const PairList& list = s.pairs;
+  const int n = s.particles.size();
+  std::vector<double>& work = s.neighbor.work;
+  work.assign(static_cast<std::size_t>(n) + 1, 0.0);
+  for (int i = 0; i < n; ++i) {
+    double w = per_particle;
+    for (int k = list.offset[i]; k < list.offset[i + 1]; ++k) w += per_entry + per_contact * list.touching[k];
+    work[static_cast<std::size_t>(i) + 1] = w;
+  }
+  for (int i : s.neighbor.wall_candidates) work[static_cast<std::size_t>(i) + 1] += per_wall_candidate;
+  if (!model.meshes.empty())  // the mesh queries: like a wall candidate, for every particle
+    for (int i = 0; i < n; ++i) work[static_cast<std::size_t>(i) + 1] += per_wall_candidate;
+  for (int i = 0; i < n; ++i) work[static_cast<std::size_t>(i) + 1] += work[static_cast<std::size_t>(i)];
+  s.neighbor.work_build = s.neighbor.builds;
+}
+
+// Splits the slots into nt ranges of about equal estimated work.
+Range thread_range(const std::vector<double>& work, int n, int tid, int nt) {
   auto cut = [&](int t) {
     if (t == 0) return 0;
     if (t == nt) return n;
-    const double target = (static_cast<double>(list.offset[n]) + 2.0 * n) * t / nt;
-    int lo = 0, hi = n;  // first i with offset[i] + 2 i >= target
-    while (lo < hi) {
-      const int mid = (lo + hi) / 2;
-      if (list.offset[mid] + 2.0 * mid < target) lo = mid + 1;
-      else hi = mid;
-    }
-    return lo;
+    const double target = work[static_cast<std::size_t>(n)] * t / nt;
+    return static_cast<int>(std::lower_bound(work.begin(), work.begin() + n + 1, target) - work.begin());
   };
   return {cut(tid), cut(tid + 1)};
 }
@@ -346,8 +389,13 @@ void compute_forces_with(const Model& model, State& s, bool update_history) {
     s.mesh_poses[m] = {mesh::body_to_world(motion, s.time), mesh::angular_velocity(motion, s.time),
                        mesh::axis_point_at(motion, s.time), motion.axis};
   }
+  double sweep_speed = 0.0;  // of the fastest mesh
+  for (const MeshWall& w : model.meshes) sweep_speed = std::max(sweep_speed, w.max_wall_speed);
+  if (have_meshes) check_mesh_clearance(model, s);
   const bool have_walls = !model.planes.empty() || !model.cylinders.empty();
   if (have_walls && !wall_candidates_valid(model, s.neighbor)) find_wall_candidates(model, s);
+  if (s.neighbor.work_build != s.neighbor.builds || s.neighbor.work.size() != static_cast<std::size_t>(n) + 1)
+    estimate_work(model, s);
   const int threads = omp_get_max_threads();
   if (static_cast<int>(s.scratch.size()) < threads) s.scratch.resize(static_cast<std::size_t>(threads));
   s.wall_loads.assign(static_cast<std::size_t>(walls), WallLoad{});
@@ -356,7 +404,7 @@ void compute_forces_with(const Model& model, State& s, bool update_history) {
     const int tid = omp_get_thread_num();
     const int nt = omp_get_num_threads();
     ThreadScratch& sc = s.scratch[static_cast<std::size_t>(tid)];
-    const Range own = thread_range(s.pairs, n, tid, nt);
+    const Range own = thread_range(s.neighbor.work, n, tid, nt);
     sc.ghosts.clear();
     sc.walls.assign(static_cast<std::size_t>(walls), WallLoad{});
     Accumulator acc{p.f.data(), p.t.data(), sc.walls.data()};
@@ -373,7 +421,7 @@ void compute_forces_with(const Model& model, State& s, bool update_history) {
       }
     }
     if (have_meshes)
-      for (int i = own.lo; i < own.hi; ++i) mesh_contacts<R, Limit>(model, s, i, acc, sc, first_mesh_wall, update_history);
+      for (int i = own.lo; i < own.hi; ++i) mesh_contacts<R, Limit>(model, s, i, acc, sc, first_mesh_wall, update_history, sweep_speed);
 #pragma omp barrier
     // what the other threads owe to this range, in thread order (deterministic)
     for (int q = 0; q < nt; ++q) {

@@ -15,6 +15,7 @@ double max_radius(const ParticleStore& p) {
 
 // Reorders every per-particle array of the state; new slot k holds old slot order[k].
 void permute_state(const Model& model, State& s, const std::vector<int>& order) {
+  const auto old_n = static_cast<std::size_t>(s.particles.size());
   s.particles.permute(order);
   if (!model.meshes.empty()) {
     std::vector<MeshContactSlot> ms(order.size() * max_mesh_contacts);
@@ -26,6 +27,13 @@ void permute_state(const Model& model, State& s, const std::vector<int>& order) 
     }
     s.mesh_slots.swap(ms);
     s.mesh_contact_count.swap(mc);
+    if (s.mesh_clearance.size() == old_n) {
+      std::vector<MeshClearance> cl(order.size());
+      for (std::size_t k = 0; k < order.size(); ++k) cl[k] = s.mesh_clearance[static_cast<std::size_t>(order[k])];
+      s.mesh_clearance.swap(cl);
+    } else {
+      s.mesh_clearance.assign(order.size(), MeshClearance{});
+    }
   }
   const int slots = model.wall_slots();
   if (slots == 0) return;

@@ -38,6 +38,10 @@ struct NeighborState {
   std::vector<PlaneWall> wall_candidates_planes;       // the walls they were found for
   std::vector<CylinderWall> wall_candidates_cylinders;
   double wall_candidates_skin = -1.0;
+  // Estimated work per slot as a prefix sum, for the threads' ranges (sim/forces.cpp),
+  // estimated at the build `work_build`.
+  std::vector<double> work;
+  std::int64_t work_build = -1;
 };
 
 // A particle's contact with a mesh wall. Mesh contacts are matched from step to step by
@@ -47,6 +51,16 @@ struct MeshContactSlot {
   Vec3 normal;        // world frame, from the wall to the particle, at the last evaluation
   PairHistory history;
   int mesh = -1;
+};
+
+// A particle's clearance from every mesh wall, found at time `time` at position x: while its
+// displacement since plus the walls' largest sweep since (MeshWall::max_wall_speed times the
+// time) stays below gap, it cannot touch a mesh, and the mesh queries are skipped. gap <= 0:
+// unknown (query this step). A cache only: results are the same without it.
+struct MeshClearance {
+  Vec3 x;
+  double time = 0.0;
+  double gap = -1.0;
 };
 
 // A force and torque that a thread owes to a particle outside its own range of slots,
@@ -93,6 +107,8 @@ struct State {
   // the first mesh_contact_count[i] of them in use.
   std::vector<MeshContactSlot> mesh_slots;
   std::vector<std::uint8_t> mesh_contact_count;
+  std::vector<MeshClearance> mesh_clearance;  // per particle (sim/forces.cpp)
+  std::vector<const void*> mesh_clearance_key;  // the mesh walls (query, motion) it was found for
   std::vector<MeshPose> mesh_poses;
   std::int64_t mesh_contact_overflow = 0;  // contacts dropped because a particle had too many
   std::vector<WallLoad> wall_loads;  // per wall: planes, then cylinders, then meshes
