@@ -257,27 +257,34 @@ void flush_batch(const Model& model, State& s, ThreadScratch& sc, int count, con
   }
 }
 
-// Every pair owned by the particles of the range.
+// Every pair owned by the particles of the range. The arrays are read through local
+// pointers: the byte-wide stores to `touching` may alias anything, and would otherwise make
+// the compiler reload every vector's data pointer and x_i on each list entry.
 template <RollingModel R, bool Limit>
 void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range& own, bool update_history) {
-  const ParticleStore& p = s.particles;
   PairList& list = s.pairs;
+  const Vec3* __restrict x = s.particles.x.data();
+  const double* __restrict radius = s.particles.radius.data();
+  const int* __restrict offset = list.offset.data();
+  const int* __restrict partner = list.partner.data();
+  std::uint8_t* __restrict touching = list.touching.data();
+  int* __restrict batch_k = sc.batch_k;
+  int* __restrict batch_i = sc.batch_i;
   int count = 0;
   for (int i = own.lo; i < own.hi; ++i) {
-    const Vec3 xi = p.x[i];
-    const double ri = p.radius[i];
-    for (int k = list.offset[i], end = list.offset[i + 1]; k < end; ++k) {
-      const int j = list.partner[k];
-      const double rsum = ri + p.radius[j];
+    const double xi = x[i].x, yi = x[i].y, zi = x[i].z, ri = radius[i];
+    for (int k = offset[i], end = offset[i + 1]; k < end; ++k) {
+      const int j = partner[k];
+      const double dx = xi - x[j].x, dy = yi - x[j].y, dz = zi - x[j].z, rsum = ri + radius[j];
       // whether the pair touches is as likely as not: no branch on it, only on the rare events
-      const unsigned touch = norm2(xi - p.x[j]) < rsum * rsum ? 1u : 0u;
-      const unsigned ended = list.touching[k] & (touch ^ 1u);
-      sc.batch_k[count] = k;
-      sc.batch_i[count] = i;
+      const unsigned touch = dx * dx + dy * dy + dz * dz < rsum * rsum ? 1u : 0u;
+      const unsigned ended = touching[k] & (touch ^ 1u);
+      batch_k[count] = k;
+      batch_i[count] = i;
       count += static_cast<int>(touch);
       if (ended) [[unlikely]] {  // the contact ended: its history is deleted
-        list.touching[k] = 0;
-        list.history[k] = {};
+        touching[k] = 0;
+        list.history[static_cast<std::size_t>(k)] = {};
       }
       if (count == contact::batch_capacity) [[unlikely]] {
         flush_batch<R, Limit>(model, s, sc, count, own, update_history);
@@ -290,11 +297,12 @@ void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range&
 
 // The estimated work of each particle's slot, as a prefix sum (work[i] = the work of slots
 // [0, i)), from the list as built: its list entries (detection), those that touch (gather,
-// law, scatter), a wall candidate's wall tests, its integration. The weights are the shares
-// of a profile of the dense sugar bed on one thread (docs/PERFORMANCE.md), in units of one
-// list entry's detection.
+// law, scatter), a wall candidate's wall tests, its integration, in units of one list
+// entry's detection: per contact and per particle from the shares of a profile of the dense
+// sugar bed on one thread, per wall candidate from the two threads' measured times on it
+// (15 left the lower range 3 % slower, 25 the upper one 10 %; docs/PERFORMANCE.md).
 void estimate_work(const Model& model, State& s) {
-  constexpr double per_entry = 1.0, per_contact = 1.6, per_wall_candidate = 7.5, per_particle = 1.7;
+  constexpr double per_entry = 1.0, per_contact = 1.6, per_wall_candidate = 18.0, per_particle = 1.7;
   const PairList& list = s.pairs;
   const int n = s.particles.size();
   std::vector<double>& work = s.neighbor.work;
