@@ -130,16 +130,15 @@ void MeshQuery::test_triangle(std::uint32_t t, const Vec3& centre, double radius
   hits.push_back({cp.point, d2, t, cp.feature, cp.local});
 }
 
-void MeshQuery::find_contacts(const Vec3& centre, double radius, ContactBuffer& out) const {
-  out.hits_.clear();
-  out.contacts_.clear();
-  if (geometry_.empty() || !(radius > 0.0) || !isfinite(centre)) return;
+template <typename Visit>
+bool MeshQuery::for_each_triangle_near(const Vec3& centre, double reach, Visit&& visit) const {
+  if (geometry_.empty() || !(reach > 0.0) || !isfinite(centre)) return false;
   for (int a = 0; a < 3; ++a)
-    if (centre[a] + radius < bounds_.lo[a] || centre[a] - radius > bounds_.hi[a]) return;
+    if (centre[a] + reach < bounds_.lo[a] || centre[a] - reach > bounds_.hi[a]) return false;
   std::array<std::int32_t, 3> lo{}, hi{};
   for (int a = 0; a < 3; ++a) {
-    lo[a] = bin_coordinate(centre[a] - radius, a);
-    hi[a] = bin_coordinate(centre[a] + radius, a);
+    lo[a] = bin_coordinate(centre[a] - reach, a);
+    hi[a] = bin_coordinate(centre[a] + reach, a);
   }
   for (std::int32_t k = lo[2]; k <= hi[2]; ++k)
     for (std::int32_t j = lo[1]; j <= hi[1]; ++j)
@@ -151,33 +150,26 @@ void MeshQuery::find_contacts(const Vec3& centre, double radius, ContactBuffer& 
           // that the query visits, so that it is tested once.
           const auto& f = first_bin_[t];
           if (i != std::max(f[0], lo[0]) || j != std::max(f[1], lo[1]) || k != std::max(f[2], lo[2])) continue;
-          test_triangle(t, centre, radius, out.hits_);
+          visit(t);
         }
       }
-  resolve_hits(centre, radius, out);
+  return true;
+}
+
+void MeshQuery::find_contacts(const Vec3& centre, double radius, ContactBuffer& out) const {
+  out.hits_.clear();
+  out.contacts_.clear();
+  if (for_each_triangle_near(centre, radius, [&](std::uint32_t t) { test_triangle(t, centre, radius, out.hits_); }))
+    resolve_hits(centre, radius, out);
 }
 
 double MeshQuery::distance_within(const Vec3& centre, double reach) const {
-  if (geometry_.empty() || !(reach > 0.0) || !isfinite(centre)) return reach;
-  for (int a = 0; a < 3; ++a)
-    if (centre[a] + reach < bounds_.lo[a] || centre[a] - reach > bounds_.hi[a]) return reach;
-  std::array<std::int32_t, 3> lo{}, hi{};
-  for (int a = 0; a < 3; ++a) {
-    lo[a] = bin_coordinate(centre[a] - reach, a);
-    hi[a] = bin_coordinate(centre[a] + reach, a);
-  }
   double best = reach;
-  for (std::int32_t k = lo[2]; k <= hi[2]; ++k)
-    for (std::int32_t j = lo[1]; j <= hi[1]; ++j)
-      for (std::int32_t i = lo[0]; i <= hi[0]; ++i) {
-        const std::size_t b = bin_index(i, j, k);
-        for (std::uint32_t s = bin_start_[b]; s < bin_start_[b + 1]; ++s) {
-          const std::uint32_t t = bin_triangles_[s];
-          const TriangleGeometry& g = geometry_[t];
-          if (std::abs(dot(centre - g.a, g.normal)) >= best) continue;  // its plane is farther already
-          best = std::min(best, norm(centre - closest_point_on_triangle(centre, g.a, g.b, g.c).point));
-        }
-      }
+  for_each_triangle_near(centre, reach, [&](std::uint32_t t) {
+    const TriangleGeometry& g = geometry_[t];
+    if (std::abs(dot(centre - g.a, g.normal)) >= best) return;  // its plane is farther already
+    best = std::min(best, norm(centre - closest_point_on_triangle(centre, g.a, g.b, g.c).point));
+  });
   return best;
 }
 

@@ -119,6 +119,10 @@ class MeshQuery {
   std::size_t bin_index(std::int32_t i, std::int32_t j, std::int32_t k) const;
   void choose_bins(double bin_size);
   void fill_bins();
+  // Calls visit(t) once for every triangle binned within reach of centre; false (and no
+  // call) when the mesh is empty, reach is not positive or the centre is out of reach.
+  template <typename Visit>
+  bool for_each_triangle_near(const Vec3& centre, double reach, Visit&& visit) const;
   void test_triangle(std::uint32_t t, const Vec3& centre, double radius, std::vector<ContactBuffer::Hit>& hits) const;
   void build_adjacency(const TriangleMesh& mesh);
   void resolve_hits(const Vec3& centre, double radius, ContactBuffer& out) const;
