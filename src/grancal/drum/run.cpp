@@ -98,7 +98,6 @@ constexpr std::uint32_t checkpoint_magic = 0x47434350;  // "GCCP"
 // 2: FlowSample holds mean_speed; 3: checksum; 4: settle stages, solid fraction
 constexpr std::uint32_t checkpoint_version = 4;
 
-
 // RunCounters from a checkpoint's bytes, refused unless its enum and flags hold valid values
 // (any other byte in a bool is undefined behaviour).
 RunCounters counters_from(BinaryReader& r) {
@@ -111,8 +110,8 @@ RunCounters counters_from(BinaryReader& r) {
     throw Error(r.source() + ": damaged checkpoint: run phase " + std::to_string(phase));
   RunCounters c;
   std::memcpy(static_cast<void*>(&c), bytes.data(), sizeof c);
-  if (c.settle_stage < 0 || c.settle_stage > 3 || c.placement < 0 ||
-      c.placement > 1 || !std::isfinite(c.stage_start))
+  if (c.settle_stage < 0 || c.settle_stage > max_settle_stages || c.placement < 0 || c.placement > 1 ||
+      !std::isfinite(c.stage_start))
     throw Error(r.source() + ": damaged checkpoint: settle stage or placement out of range");
   if (c.lost < 0 || c.levelled_away < 0 || c.vtk_index < 0 || !std::isfinite(c.settle_time))
     throw Error(r.source() + ": damaged checkpoint: negative or non-finite run counters");
@@ -288,7 +287,8 @@ class DrumRun {
     const double max_time = setup_.spec.settling.max_time_s;
     const std::vector<double> softening = settle_stages(setup_.spec.settling.stiffness_factor);
     const auto stages = static_cast<std::int32_t>(softening.size());
-    bool fall_still = c_.settled, last_still = false;
+    // (a run resumed after its last stage went quiet or not: not known, not warned about)
+    bool fall_still = c_.settled, last_still = c_.settle_stage >= stages;
     while (c_.settle_stage < stages) {
       const bool first = c_.settle_stage == 0;
       const Model model = resting_model(setup_, softening[static_cast<std::size_t>(c_.settle_stage)]);
@@ -418,7 +418,9 @@ class DrumRun {
     j["levelled_particles"] = c_.levelled_away;  // removed on purpose to meet the fill target
     j["fill_fraction"] = c_.fill_fraction;
     j["solid_fraction"] = c_.solid_fraction;
-    j["fill_method"] = opt_.from_bed ? "bed" : (c_.placement == 0 ? "loose_random" : "lattice");
+    j["fill_method"] = opt_.from_bed ? "bed"
+                       : c_.placement == static_cast<std::int32_t>(Placement::Method::loose_random) ? "loose_random"
+                                                                                                     : "lattice";
     j["settle_s"] = c_.settle_time;
     j["dt_s"] = ts.dt;
     j["rayleigh_time_s"] = ts.rayleigh_time;

@@ -10,6 +10,7 @@
 
 namespace grancal::drum {
 
+inline constexpr int max_settle_stages = 3;
 inline constexpr double first_stage_min_s = 0.02;  // the fall: at least this long (or max_time_s)
 inline constexpr double stage_min_s = 0.002;       // each later stage: at least this long ...
 inline constexpr double stage_max_s = 0.05;        // ... and at most this long

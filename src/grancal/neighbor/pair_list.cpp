@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include <algorithm>
+
 namespace grancal {
 
 int PairList::contacts() const {
@@ -57,28 +59,40 @@ void build_pair_list(const ParticleStore& p, const CellGrid& grid, double skin, 
                      const std::vector<int>& old_slot, PairList& list) {
   const int n = p.size();
   list.offset.assign(static_cast<std::size_t>(n) + 1, 0);
-#pragma omp parallel for schedule(static) if (n > 500)
-  for (int i = 0; i < n; ++i) {
-    int count = 0;
-    for_each_near(p, grid, skin, i, [&](int) { ++count; });
-    list.offset[i + 1] = count;
-  }
-  for (int i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
-  const auto total = static_cast<std::size_t>(list.offset[n]);
-  list.partner.resize(total);
-  list.history.resize(total);
-  list.touching.resize(total);
-#pragma omp parallel for schedule(static) if (n > 500)
-  for (int i = 0; i < n; ++i) {
-    int k = list.offset[i];
-    const int old_i = old_slot.empty() ? i : old_slot[i];
-    for_each_near(p, grid, skin, i, [&](int j) {
-      list.partner[k] = j;
-      PairHistory h{};
-      list.touching[k] = carry.find(old_i, p.id[j], h) ? 1 : 0;
-      list.history[k] = h;
-      ++k;
-    });
+  // One cell search: each thread appends the partners of its contiguous slots to its own
+  // buffer and counts them per slot; the buffers are then joined in slot order.
+#pragma omp parallel if (n > 500)
+  {
+    const int tid = omp_get_thread_num(), nt = omp_get_num_threads();
+#pragma omp single
+    list.found.resize(static_cast<std::size_t>(nt));
+    std::vector<int>& found = list.found[static_cast<std::size_t>(tid)];
+    found.clear();
+    const int lo = static_cast<int>(static_cast<long long>(n) * tid / nt), hi = static_cast<int>(static_cast<long long>(n) * (tid + 1) / nt);
+    for (int i = lo; i < hi; ++i) {
+      const std::size_t before = found.size();
+      for_each_near(p, grid, skin, i, [&](int j) { found.push_back(j); });
+      list.offset[static_cast<std::size_t>(i) + 1] = static_cast<int>(found.size() - before);
+    }
+#pragma omp barrier
+#pragma omp single
+    {
+      for (int i = 0; i < n; ++i) list.offset[i + 1] += list.offset[i];
+      const auto total = static_cast<std::size_t>(list.offset[n]);
+      list.partner.resize(total);
+      list.history.resize(total);
+      list.touching.resize(total);
+    }
+    // implicit barrier: the offsets are complete
+    std::copy(found.begin(), found.end(), list.partner.begin() + list.offset[lo]);
+    for (int i = lo; i < hi; ++i) {
+      const int old_i = old_slot.empty() ? i : old_slot[i];
+      for (int k = list.offset[i]; k < list.offset[i + 1]; ++k) {
+        PairHistory h{};
+        list.touching[k] = carry.find(old_i, p.id[list.partner[k]], h) ? 1 : 0;
+        list.history[k] = h;
+      }
+    }
   }
 }
 

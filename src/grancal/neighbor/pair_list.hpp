@@ -18,6 +18,8 @@ struct PairList {
   std::vector<int> partner;
   std::vector<PairHistory> history;
   std::vector<std::uint8_t> touching;  // in contact at the last force evaluation
+  // work space of build_pair_list: each thread's partners before they are joined
+  std::vector<std::vector<int>> found;
 
   int owners() const { return static_cast<int>(offset.size()) - 1; }
   int entries() const { return static_cast<int>(partner.size()); }

@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "grancal/contact/hertz_mindlin.hpp"
+#include "grancal/core/work_split.hpp"
 #include "grancal/mesh/motion.hpp"
 #include "grancal/sim/step.hpp"
 
@@ -186,15 +187,18 @@ inline void mesh_contacts(const Model& model, State& s, int i, Accumulator& acc,
 // Resets the clearances when the particles or the mesh walls (their queries and motions)
 // are not those they were found for.
 void check_mesh_clearance(const Model& model, State& s) {
-  std::vector<const void*> key;
+  const auto n = static_cast<std::size_t>(s.particles.size());
+  std::vector<const void*>& key = s.mesh_clearance_key;
+  bool same = s.mesh_clearance.size() == n && key.size() == 2 * model.meshes.size();
+  for (std::size_t m = 0; same && m < model.meshes.size(); ++m)
+    same = key[2 * m] == model.meshes[m].query.get() && key[2 * m + 1] == model.meshes[m].motion.get();
+  if (same) return;
+  s.mesh_clearance.assign(n, MeshClearance{});
+  key.clear();
   for (const MeshWall& w : model.meshes) {
     key.push_back(w.query.get());
     key.push_back(w.motion.get());
   }
-  const auto n = static_cast<std::size_t>(s.particles.size());
-  if (key == s.mesh_clearance_key && s.mesh_clearance.size() == n) return;
-  s.mesh_clearance.assign(n, MeshClearance{});
-  s.mesh_clearance_key = std::move(key);
 }
 
 // ---- particle pairs ------------------------------------------------------------------
@@ -319,17 +323,6 @@ void estimate_work(const Model& model, State& s) {
   s.neighbor.work_build = s.neighbor.builds;
 }
 
-// Splits the slots into nt ranges of about equal estimated work.
-Range thread_range(const std::vector<double>& work, int n, int tid, int nt) {
-  auto cut = [&](int t) {
-    if (t == 0) return 0;
-    if (t == nt) return n;
-    const double target = work[static_cast<std::size_t>(n)] * t / nt;
-    return static_cast<int>(std::lower_bound(work.begin(), work.begin() + n + 1, target) - work.begin());
-  };
-  return {cut(tid), cut(tid + 1)};
-}
-
 // Marks the particles within reach of a plane or cylinder wall until the next list build.
 void find_wall_candidates(const Model& model, State& s) {
   const ParticleStore& p = s.particles;
@@ -412,7 +405,8 @@ void compute_forces_with(const Model& model, State& s, bool update_history) {
     const int tid = omp_get_thread_num();
     const int nt = omp_get_num_threads();
     ThreadScratch& sc = s.scratch[static_cast<std::size_t>(tid)];
-    const Range own = thread_range(s.neighbor.work, n, tid, nt);
+    const auto [lo, hi] = split_by_work(s.neighbor.work, n, tid, nt);
+    const Range own{lo, hi};
     sc.ghosts.clear();
     sc.walls.assign(static_cast<std::size_t>(walls), WallLoad{});
     Accumulator acc{p.f.data(), p.t.data(), sc.walls.data()};

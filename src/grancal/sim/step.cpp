@@ -11,13 +11,13 @@ namespace grancal {
 void step(const Model& model, State& s) {
   if (!s.forces_valid) compute_forces(model, s, false);  // forces at the start, histories not advanced
   const double dt = model.dt;
-  const double d2 = verlet_kick_drift(s.particles, dt, s.neighbor.x_at_build);
+  const double d2 = verlet_kick_drift(s.particles, dt, s.neighbor.x_at_build, s.neighbor.work);
   s.time += dt;
   const double half_skin = 0.5 * model.neighbor.skin;
   if (s.neighbor.dirty || model.neighbor.rebuild_every_step || d2 > half_skin * half_skin)
     rebuild_neighbors(model, s);
   compute_forces(model, s);
-  verlet_kick(s.particles, dt);
+  verlet_kick(s.particles, dt, s.neighbor.work);
   ++s.step;
   if (s.step % 1000 == 0) check_health(s);
 }
