@@ -40,9 +40,12 @@ void add_bench_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("bench", "Measure particle-steps per second on a settled sugar bed in a drum at 30 rpm "
                                               "(defaults: N = 5000, 20000, 80000 at 1 and 2 threads, "
                                               "analytic and mesh drum)");
-  cmd->add_option("--particles,-n", opt->particles, "particle counts (repeatable)");
-  cmd->add_option("--threads,-t", opt->threads, "thread counts (repeatable)");
-  cmd->add_option("--steps", opt->steps, "timed steps per case (default: ~4e7 particle-steps)");
+  // ranges: a count below 1 is a typo, not a benchmark (issue "Hostile input")
+  cmd->add_option("--particles,-n", opt->particles, "particle counts (repeatable), 1 to 10,000,000")
+      ->check(CLI::Range(1, 10'000'000));
+  cmd->add_option("--threads,-t", opt->threads, "thread counts (repeatable), 1 to 1024")->check(CLI::Range(1, 1024));
+  cmd->add_option("--steps", opt->steps, "timed steps per case, 1 to 1e9 (default: ~4e7 particle-steps)")
+      ->check(CLI::Range(1L, 1'000'000'000L));
   cmd->add_option("--walls", opt->walls, "drum walls: the analytic cylinder, a triangle mesh, or both (default)")
       ->check(CLI::IsMember({"mesh", "analytic", "both"}));
   cmd->add_flag("--json", opt->json, "print a JSON list of {particles, threads, particle_steps_per_s, ...}");
