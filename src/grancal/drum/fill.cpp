@@ -84,14 +84,8 @@ std::optional<LooseRegion> loose_region(const DrumSetup& s) {
     g.solid_fraction = solid / whole;
     return g;
   }
-  // bisection on the height: the segment area grows with it
-  const double area = solid / (loose_solid_fraction * depth);
-  double lo = -g.radius, hi = g.radius;
-  for (int k = 0; k < 100; ++k) {
-    const double mid = 0.5 * (lo + hi);
-    (segment_area(g.radius, mid) < area ? lo : hi) = mid;
-  }
-  g.top = hi;
+  // the height whose segment of the region's circle holds that area
+  g.top = level_for_fill(g.radius, solid / (loose_solid_fraction * depth) / (pi * g.radius * g.radius));
   g.solid_fraction = loose_solid_fraction;
   return g;
 }
@@ -305,10 +299,10 @@ double sphere_volume_between(double c, double r, double lo, double hi) {
   return below(hi) - below(lo);
 }
 
-// The old surface estimate: median height of the top 2 % of particles plus their radius.
-double top_two_percent_height(const std::vector<double>& height, const std::vector<double>& radius) {
-  std::vector<double> top(height.size());
-  for (std::size_t i = 0; i < top.size(); ++i) top[i] = height[i] + radius[i];
+// The old surface estimate: median height (along up) of the top 2 % of particles plus their radius.
+double top_two_percent_height(const DrumSetup& s, const ParticleStore& p, const Vec3& up) {
+  std::vector<double> top(static_cast<std::size_t>(p.size()));
+  for (int i = 0; i < p.size(); ++i) top[static_cast<std::size_t>(i)] = dot(p.x[i] - s.center, up) + p.radius[i];
   const std::size_t k = top.size() - std::max<std::size_t>(1, top.size() / 50);
   std::nth_element(top.begin(), top.begin() + static_cast<std::ptrdiff_t>(k), top.end());
   std::vector<double> upper(top.begin() + static_cast<std::ptrdiff_t>(k), top.end());
@@ -336,9 +330,7 @@ double settled_surface_height(const DrumSetup& s, const ParticleStore& p) {
       radius.push_back(p.radius[i]);
     }
   }
-  std::vector<double> all_h(static_cast<std::size_t>(p.size())), all_r(p.radius.begin(), p.radius.end());
-  for (int i = 0; i < p.size(); ++i) all_h[static_cast<std::size_t>(i)] = dot(p.x[i] - s.center, up);
-  if (height.size() < 50) return top_two_percent_height(all_h, all_r);  // too few to profile
+  if (height.size() < 50) return top_two_percent_height(s, p, up);  // too few to profile
   const double column_area = 2.0 * half_u * 2.0 * half_l;
   // solid fraction profile in slabs of d/4
   const int slabs = static_cast<int>(std::ceil((R - z_lo) / slab));
@@ -362,7 +354,7 @@ double settled_surface_height(const DrumSetup& s, const ParticleStore& p) {
   while (top > 0 && fraction[static_cast<std::size_t>(top)] < 0.5 * plateau) --top;
   const int ref = top - static_cast<int>(std::lround(3.0 * d / slab));  // 3 d below it: inside the bed
   const int base = static_cast<int>(std::lround(d / slab));              // d above the column's bottom
-  if (ref - base < static_cast<int>(std::lround(2.0 * d / slab))) return top_two_percent_height(all_h, all_r);  // too shallow
+  if (ref - base < static_cast<int>(std::lround(2.0 * d / slab))) return top_two_percent_height(s, p, up);  // too shallow
   // the bed's own solid fraction below ref, and the material above it spread at that fraction
   double inside = 0.0, above = 0.0;
   for (int k = base; k < ref; ++k) inside += solid[static_cast<std::size_t>(k)];
