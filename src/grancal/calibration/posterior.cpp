@@ -59,6 +59,24 @@ std::pair<double, double> hpd_interval(const std::vector<double>& axis, const st
   return {std::max(bounds.first, axis[lo] - half), std::min(bounds.second, axis[hi] + half)};
 }
 
+// The posterior-sample curves written to JSON: this many draws, each at this many conditions.
+constexpr std::size_t kPredictedSamples = 20;
+constexpr std::size_t kPredictedConditions = 25;
+
+// `n` evenly spaced conditions over [min, max] of the measured ones, with the measured ones
+// themselves added (sorted, distinct), so each curve passes through every measured speed.
+std::vector<double> condition_grid(const std::vector<double>& measured, std::size_t n) {
+  if (measured.empty()) return {};
+  const auto [lo, hi] = std::minmax_element(measured.begin(), measured.end());
+  std::vector<double> out(measured.begin(), measured.end());
+  if (*hi > *lo)
+    for (std::size_t i = 0; i < n; ++i) out.push_back(*lo + (*hi - *lo) * static_cast<double>(i) / static_cast<double>(n - 1));
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end(), [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a)); }),
+            out.end());
+  return out;
+}
+
 }  // namespace
 
 Posterior::Posterior(const RegimeSurrogate& surrogate, std::vector<MeasuredValue> measurements, PosteriorOptions options)
@@ -360,8 +378,24 @@ json Posterior::to_json(const std::vector<std::string>& observable_names) const 
   out["grid"] = {{"parameters", options_.names}, {"axes", axes}, {"order", "first parameter slowest"},
                  {"log_density", logd}, {"credibility", cred}};
   json s = json::array();
-  for (const std::vector<double>& x : samples(options_.samples, options_.seed)) s.push_back(x);
+  const std::vector<std::vector<double>> draws = samples(options_.samples, options_.seed);
+  for (const std::vector<double>& x : draws) s.push_back(x);
   out["samples"] = {{"parameters", options_.names}, {"points", s}};
+  // What the first few draws predict for the first observable (the dynamic angle) over the
+  // measured range of conditions: the spread of these curves is the posterior's spread of the
+  // angle-against-speed curve (the report draws them). The surrogate's mean, not a noisy draw.
+  const std::vector<double> grid = condition_grid(conditions_, kPredictedConditions);
+  std::vector<Query> curve_queries;
+  for (double condition : grid) curve_queries.push_back({condition, 0});
+  json predicted = json::array();
+  for (std::size_t i = 0; i < draws.size() && i < kPredictedSamples; ++i) {
+    const SurrogatePrediction p = surrogate_.predict(draws[i], curve_queries);
+    json curve = json::array();
+    for (std::size_t q = 0; q < grid.size(); ++q) curve.push_back({{"condition", grid[q]}, {"predicted", p.mean(static_cast<Eigen::Index>(q))}});
+    predicted.push_back(curve);
+  }
+  out["samples"]["predicted"] = predicted;
+  out["samples"]["predicted_observable"] = observable_names.empty() ? std::string() : observable_names.front();
   return out;
 }
 

@@ -86,6 +86,43 @@ TEST(Posterior, CredibilityFromTheWrittenGridMatches) {
   EXPECT_EQ(j["prior"]["x1"]["kind"], "uniform");
 }
 
+// The posterior-sample curves in the JSON: each of the first draws' predicted angle over the
+// measured speeds. On a response linear in x1 and the speed, y = 20 + 10 x1 + 0.1 (rpm - 30),
+// fitted from dense noise-free runs, each curve is that line at the draw's x1 (the surrogate
+// reproduces the plane to well under 0.05 deg inside the runs' hull).
+TEST(Posterior, SampleCurvesFollowTheDraws) {
+  std::vector<SimulatedValue> runs;
+  int run = 0;
+  for (int i = 0; i <= 10; ++i)
+    for (int j = 0; j <= 2; ++j)
+      for (double rpm : {10.0, 30.0, 50.0}) {
+        SimulatedValue v;
+        v.params = {i / 10.0, j / 2.0};
+        v.condition = rpm;
+        v.value = 20.0 + 10.0 * v.params[0] + 0.1 * (rpm - 30.0);
+        v.standard_error = 1e-4;
+        v.run = ++run;
+        runs.push_back(v);
+      }
+  RegimeSurrogate surrogate;
+  surrogate.fit(runs, 1);
+  const Posterior post(surrogate, {{10, 0, 23.0, 0.5, 1.0}, {50, 0, 27.0, 0.5, 1.0}}, box_options(41));
+  const nlohmann::json j = post.to_json({"angle"});
+  const nlohmann::json& curves = j["samples"]["predicted"];
+  ASSERT_EQ(curves.size(), 20u);
+  EXPECT_EQ(j["samples"]["predicted_observable"], "angle");
+  for (std::size_t s = 0; s < curves.size(); ++s) {
+    const double x1 = j["samples"]["points"][s][0].get<double>();
+    ASSERT_EQ(curves[s].size(), 25u);  // 25 even steps over [10, 50] hold both measured speeds
+    EXPECT_DOUBLE_EQ(curves[s].front()["condition"].get<double>(), 10.0);
+    EXPECT_DOUBLE_EQ(curves[s].back()["condition"].get<double>(), 50.0);
+    for (const nlohmann::json& p : curves[s]) {
+      const double rpm = p["condition"].get<double>();
+      EXPECT_NEAR(p["predicted"].get<double>(), 20.0 + 10.0 * x1 + 0.1 * (rpm - 30.0), 0.05) << "draw " << s << " at " << rpm;
+    }
+  }
+}
+
 // Two measurements of one linear response: the weight scales a measurement's precision, so
 // weight 4 on u = 1 equals u = 0.5 (same posterior sd).
 TEST(Posterior, WeightScalesTheMeasurementPrecision) {
