@@ -115,13 +115,14 @@ std::int64_t particle_count(const spec::CaseSpec& c, const DrumSetup& s) {
 void add_analytic_walls(const spec::CaseSpec& c, DrumSetup& s) {
   const int wall = type_index(s, c.drum.wall_material, c.drum.where);
   const Spin turning{s.omega, s.ramp_time};
-  // back (-L/2) and front (+L/2) end walls as planes facing into the drum, then the side.
-  // A plane spins about its own normal: the back one faces +axis and turns with `turning`;
-  // the front one faces -axis, so it turns with the drum at -omega about its normal.
-  const Spin turning_front{-s.omega, s.ramp_time};
-  PlaneWall back{s.center - s.axis * (0.5 * s.drum_depth), s.axis, wall, c.drum.back_wall_rotates ? turning : Spin{}};
-  PlaneWall front{s.center + s.axis * (0.5 * s.drum_depth), -s.axis, wall,
-                  c.drum.front_wall_rotates ? turning_front : Spin{}};
+  // Front (-L/2) and back (+L/2) end walls as planes facing into the drum, then the side. The
+  // front is the end snapshot.png looks from, and the end `grancal mesh drum --open-front`
+  // leaves open for its plate (the thesis's Glass.stl). A plane spins about its own normal:
+  // the front one faces +axis and turns with `turning`; the back one faces -axis, so it turns
+  // with the drum at -omega about its normal.
+  const Spin turning_back{-s.omega, s.ramp_time};
+  PlaneWall back{s.center + s.axis * (0.5 * s.drum_depth), -s.axis, wall, c.drum.back_wall_rotates ? turning_back : Spin{}};
+  PlaneWall front{s.center - s.axis * (0.5 * s.drum_depth), s.axis, wall, c.drum.front_wall_rotates ? turning : Spin{}};
   s.scene.planes = {back, front};
   CylinderWall side;
   side.center = s.center;
@@ -352,8 +353,9 @@ double drive_torque(const DrumSetup& s, const std::vector<WallLoad>& loads) {
   const int first_mesh = static_cast<int>(s.scene.planes.size() + s.scene.cylinders.size());
   for (int w : s.rotating_walls) {
     const int index = s.scene.meshes.empty() ? w : first_mesh + w;
-    // about the drum axis: a wall's own axial_torque is about its normal, which for the
-    // front end wall points along -axis
+    // about the drum axis: each wall's torque is about its reference point, which lies on
+    // the axis (a plane's point, a cylinder's centre), so its axial part is the torque about
+    // the axis whichever way the wall faces
     if (index < static_cast<int>(loads.size())) t -= dot(loads[static_cast<std::size_t>(index)].torque, s.axis);
   }
   return t;

@@ -68,8 +68,8 @@ struct DrumSpec {
   Vec3 center_m{};       // the drum spans center +- depth/2 along the axis
   WallModel walls = WallModel::analytic;
   std::string wall_material;  // analytic walls: the material of cylinder and end walls
-  bool back_wall_rotates = true;   // analytic: end wall at -depth/2 along the axis
-  bool front_wall_rotates = true;  // analytic: end wall at +depth/2 along the axis
+  bool back_wall_rotates = true;   // analytic: end wall at +depth/2 along the axis
+  bool front_wall_rotates = true;  // analytic: end wall at -depth/2 along the axis (the viewed side)
   std::vector<MeshSpec> meshes;    // walls = mesh: at least one
   Where where;
   Where where_inner_diameter;
