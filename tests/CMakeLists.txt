@@ -36,7 +36,7 @@ file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(t IN LISTS cli_tests)
   get_filename_component(tname ${t} NAME_WE)
   add_test(NAME cli.${tname} COMMAND bash ${t} $<TARGET_FILE:grancal_cli> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(cli.${tname} PROPERTIES LABELS cli TIMEOUT 300)
+  set_tests_properties(cli.${tname} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
 
 # Fuzz targets: replayed in ctest here; libFuzzer binaries with -DGRANCAL_FUZZ=ON (scripts/fuzz.sh).

@@ -40,7 +40,6 @@ spheres.GlyphType.PhiResolution = 8
 view = GetActiveViewOrCreate("RenderView")
 shown = Show(spheres, view)
 ColorBy(shown, ("POINTS", "speed"))
-shown.RescaleTransferFunctionToDataRange(True, False)
 shown.SetScalarBarVisibility(view, True)
 
 walls_file = os.path.join(here, "vtk", "walls.pvd")
@@ -52,7 +51,7 @@ if os.path.exists(walls_file):
     cut.ClipType.Normal = axis  # keeps the half on the +axis side, away from the camera
     cut.Invert = 0
     wall_display = Show(cut, view)
-    ColorBy(wall_display, None)
+    wall_display.ColorArrayName = ["POINTS", ""]  # a plain colour, no array
     wall_display.DiffuseColor = [0.75, 0.75, 0.78]
     wall_display.Opacity = 0.6
 
@@ -60,7 +59,10 @@ view.CameraPosition = {camera}
 view.CameraFocalPoint = center
 view.CameraViewUp = view_up
 view.ResetCamera()
-GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
+scene = GetAnimationScene()
+scene.UpdateAnimationUsingDataTimeSteps()
+scene.AnimationTime = particles.TimestepValues[-1] if particles.TimestepValues else 0.0  # the last frame; play to see the run
+shown.RescaleTransferFunctionToDataRange(False, True)  # the colour scale of that frame's speeds
 Render()
 )py",
                      fmt::arg("center", triple(v.center)), fmt::arg("axis", triple(v.axis)), fmt::arg("up", triple(v.up)),
