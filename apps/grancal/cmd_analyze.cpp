@@ -37,7 +37,7 @@ namespace fs = std::filesystem;
 struct AnalyzeOptions {
   std::vector<std::string> paths;
   std::string center = "0,0,0", axis = "y", png, colour_by = "speed", case_file, series;
-  double radius = 0, depth = 0, rpm = 0, dt = 0, exclude_wall_fraction = 0.15, from_time = 0;
+  double radius = 0, depth = 0, rpm = 0, dt = 0, exclude_wall_fraction = 0.15, from_time = 0, front_layer = 0;
   bool from_time_given = false, frames = false;
   bool json = false;
 };
@@ -197,7 +197,7 @@ Source feed(const AnalyzeOptions& o, analysis::FlowAnalyzer& analyzer) {
   }
   Source src;
   src.kind = "snapshots";
-  if (inputs.size() == 1 && fs::is_directory(inputs[0]) && !o.frames && fs::exists(inputs[0] / "angle.csv")) {
+  if (inputs.size() == 1 && fs::is_directory(inputs[0]) && !o.frames && !(o.front_layer > 0) && fs::exists(inputs[0] / "angle.csv")) {
     src.kind = "angle series";
     src.path = (inputs[0] / "angle.csv").string();
     std::vector<analysis::FlowSample> kept;
@@ -252,7 +252,8 @@ Source feed(const AnalyzeOptions& o, analysis::FlowAnalyzer& analyzer) {
 // Numbers of the command line checked before use: finite and in range.
 void check_numbers(const AnalyzeOptions& o) {
   const std::pair<const char*, double> non_negative[] = {{"--radius", o.radius}, {"--depth", o.depth}, {"--rpm", o.rpm},
-                                                         {"--dt", o.dt}, {"--from-time", o.from_time}};
+                                                         {"--dt", o.dt}, {"--from-time", o.from_time},
+                                                         {"--front-layer", o.front_layer}};
   for (const auto& [name, v] : non_negative)
     if (!std::isfinite(v) || v < 0.0) throw ParameterError(name, v, "a finite value >= 0 (0 or absent: not given)");
   if (!std::isfinite(o.exclude_wall_fraction) || o.exclude_wall_fraction < 0.0 || o.exclude_wall_fraction >= 0.5)
@@ -265,6 +266,7 @@ void run_analyze(const AnalyzeOptions& o) {
   cfg.rpm = o.rpm;
   if (const std::string file = case_file_of(o); !file.empty() && !(o.rpm > 0)) cfg.rpm = spec::load_case(file).rotation.speed_rpm;
   cfg.angle.exclude_wall_fraction = o.exclude_wall_fraction;
+  cfg.surface.front_layer_diameters = o.front_layer;
   if (o.from_time_given) cfg.headline.from_s = o.from_time;
   analysis::FlowAnalyzer analyzer(geometry_from(o), cfg);
   const Source src = feed(o, analyzer);
@@ -299,10 +301,13 @@ void run_analyze(const AnalyzeOptions& o) {
     nlohmann::json j;
     j["schema_version"] = output_schema_version;
     j["source"] = {{"kind", src.kind}, {"path", src.path}, {"count", src.count}};
+    if (o.front_layer > 0) j["source"]["front_layer_diameters"] = o.front_layer;
     j.update(analysis::measurement_json(s, high_side));
     fmt::print("{}\n", j.dump(2));
   } else {
-    fmt::print("measured from the {}\n{}", src.describe(), analysis::measurement_text(s, high_side));
+    const std::string layer =
+        o.front_layer > 0 ? fmt::format(", their front layer only ({:g} diameters from the front end wall)", o.front_layer) : "";
+    fmt::print("measured from the {}{}\n{}", src.describe(), layer, analysis::measurement_text(s, high_side));
   }
 }
 
@@ -334,6 +339,10 @@ void add_analyze_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->each([opts](const std::string&) { opts->from_time_given = true; });
   cmd->add_flag("--frames", opts->frames, "measure a run folder's VTK frames, not its angle series (angle.csv)");
+  cmd->add_option("--front-layer", opts->front_layer,
+                  "measure only the particles within this many diameters of the front end wall (-axis: the side "
+                  "snapshot.png and a camera through the front plate look from), to compare with `grancal photo`; "
+                  "measures snapshots (a run folder's VTK frames)");
   cmd->callback([opts] { run_analyze(*opts); });
 }
 

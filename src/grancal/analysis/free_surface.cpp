@@ -20,6 +20,7 @@ void check_settings(const SurfaceSettings& s) {
   require_in_half_open("surface threshold_fraction", s.threshold_fraction, 0.0, 1.0);
   require_non_negative("surface end_wall_exclusion_diameters", s.end_wall_exclusion_diameters);
   require_in_half_open("surface min_bulk_fraction", s.min_bulk_fraction, 0.0, 1.0);
+  require_non_negative("surface front_layer_diameters", s.front_layer_diameters);
 }
 
 bool inside_radius(const PlanePoint& q, double radius) { return q.u * q.u + q.v * q.v <= radius * radius; }
@@ -38,6 +39,14 @@ AxialRange measurement_range(const io::Snapshot& s, const DrumFrame& frame, doub
   }
   r.from += exclusion;
   r.to -= exclusion;
+  return r;
+}
+
+// The front layer: the `thickness` nearest the front end wall (-axis), as a camera looking
+// through the front plate sees it; no exclusion at that wall (its rise is what the camera sees).
+AxialRange front_layer_range(const io::Snapshot& s, const DrumFrame& frame, double thickness) {
+  AxialRange r = measurement_range(s, frame, 0.0);
+  r.to = std::min(r.to, r.from + thickness);
   return r;
 }
 
@@ -111,7 +120,9 @@ SurfaceProfile measure_free_surface(const io::Snapshot& s, const DrumFrame& fram
   check_settings(settings);
   if (s.empty()) throw Error("free surface: the snapshot holds no particles");
   const double d_all = 2.0 * io::mean_radius(s);
-  const AxialRange range = measurement_range(s, frame, settings.end_wall_exclusion_diameters * d_all);
+  const AxialRange range = settings.front_layer_diameters > 0
+                               ? front_layer_range(s, frame, settings.front_layer_diameters * d_all)
+                               : measurement_range(s, frame, settings.end_wall_exclusion_diameters * d_all);
 
   SurfaceProfile out;
   double diameter_sum = 0;

@@ -11,7 +11,8 @@
 // phi, scanned downwards, first falls below threshold_fraction * phi_bulk above two dense
 // nodes, located by linear interpolation between nodes. A one-particle cloud cannot reach
 // the threshold: one sphere adds at most (pi/6) d^3 / (h^2 L) to a node. A snapshot whose
-// phi_bulk is below min_bulk_fraction (all particles airborne) is an error.
+// phi_bulk is below min_bulk_fraction (all particles airborne) is an error. With
+// front_layer_diameters > 0 only the layer at the front end wall is used (what a photo sees).
 #include <cstddef>
 #include <vector>
 
@@ -25,6 +26,10 @@ struct SurfaceSettings {
   double threshold_fraction = 0.5;         // surface at this share of the bulk solid fraction
   double end_wall_exclusion_diameters = 2.0;  // particles this close to an end wall are ignored
   double min_bulk_fraction = 0.1;  // a bed looser than this (a dilute cloud) is no bed: error
+  // > 0: only the particles within this many mean diameters of the front end wall (-axis,
+  // the side snapshot.png and a camera through the front plate look from), without the end
+  // wall exclusion: the layer a photo sees. 0: the whole depth less the exclusions.
+  double front_layer_diameters = 0.0;
 };
 
 struct SurfaceProfile {
