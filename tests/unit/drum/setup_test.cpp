@@ -113,6 +113,24 @@ TEST(DrumSetup, EndWallsTurnWithTheDrumAndTheDriveTorqueIsAboutItsAxis) {
   EXPECT_NEAR(drive_torque(static_front, loads), 2.0, 1e-12);
 }
 
+// One "front" everywhere: the analytic front wall is the end wall at -L/2 (facing +axis),
+// the end snapshot.png and paraview.py look from and mesh drum --open-front leaves open;
+// front_wall_rotates = false stops that wall and no other.
+TEST(DrumSetup, TheFrontWallIsAtMinusHalfTheDepth) {
+  const DrumSetup s = small_setup({"drum.front_wall_rotates=false"});
+  ASSERT_EQ(s.wall_names.size(), 3u);
+  ASSERT_EQ(s.scene.planes.size(), 2u);
+  const PlaneWall& back = s.scene.planes[0];
+  const PlaneWall& front = s.scene.planes[1];
+  EXPECT_EQ(s.wall_names[1], "front");
+  EXPECT_NEAR(dot(front.point - s.center, s.axis), -0.5 * s.drum_depth, 1e-15);
+  EXPECT_NEAR(dot(front.normal, s.axis), 1.0, 1e-15);
+  EXPECT_NEAR(dot(back.point - s.center, s.axis), 0.5 * s.drum_depth, 1e-15);
+  EXPECT_DOUBLE_EQ(front.spin.omega_at(10.0), 0.0);
+  EXPECT_NE(back.spin.omega_at(10.0), 0.0);
+  EXPECT_EQ(s.rotating_walls, (std::vector<int>{0, 2}));
+}
+
 TEST(DrumSetup, SetOverridesReachTheEngineModel) {
   const DrumSetup s = small_setup({"rotation.speed_rpm=20", "materials.pair.particle.particle.mu=0.7",
                                    "materials.pair.wall.particle.restitution=0.6"});
