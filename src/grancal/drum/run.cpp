@@ -178,6 +178,33 @@ std::uint64_t case_hash(const DrumSetup& setup) {
   return std::hash<std::string>{}(spec::to_toml(setup.spec));
 }
 
+// A run checkpoint as written by DrumRun::write_checkpoint, read and checked in full: magic,
+// version, the case's hash, the run counters, the engine state (against the case's model),
+// the outputs' series and the angle samples; nothing of it is used before the checksum at the
+// end checks out. Throws grancal::Error naming `name` for any damage.
+struct LoadedCheckpoint {
+  RunCounters counters;
+  State state;
+  RunOutputs outputs;
+  std::vector<analysis::FlowSample> samples;
+};
+
+LoadedCheckpoint read_run_checkpoint(std::istream& in, const std::string& name, const DrumSetup& setup,
+                                     const std::filesystem::path& out_dir) {
+  BinaryReader r(in, name);
+  if (r.value<std::uint32_t>() != checkpoint_magic) throw Error(name + ": not a grancal checkpoint");
+  if (r.value<std::uint32_t>() != checkpoint_version) throw Error(name + ": checkpoint of another grancal version");
+  if (r.value<std::uint64_t>() != case_hash(setup))
+    throw Error(name + ": the checkpoint belongs to a different case (or different --set overrides)");
+  LoadedCheckpoint out{counters_from(r), State{}, RunOutputs(out_dir, setup), {}};
+  read_state(r, out.state);
+  check_state(rotating_model(setup), out.state, name);
+  out.outputs.load(r);
+  out.samples = r.vector<analysis::FlowSample>();
+  r.check_checksum();  // nothing of the checkpoint is used before the whole file checks out
+  return out;
+}
+
 class DrumRun {
  public:
   DrumRun(const DrumSetup& setup, const RunOptions& opt)
@@ -484,23 +511,11 @@ class DrumRun {
     std::ifstream in(path, std::ios::binary);
     if (!in || !std::filesystem::is_regular_file(path))
       throw Error("--resume: no checkpoint at " + path.string() + " (the run finished, or never wrote one)");
-    BinaryReader r(in, path.string());
-    if (r.value<std::uint32_t>() != checkpoint_magic) throw Error(path.string() + ": not a grancal checkpoint");
-    if (r.value<std::uint32_t>() != checkpoint_version) throw Error(path.string() + ": checkpoint of another grancal version");
-    if (r.value<std::uint64_t>() != case_hash(setup_))
-      throw Error(path.string() + ": the checkpoint belongs to a different case (or different --set overrides)");
-    RunCounters counters = counters_from(r);
-    State state;
-    read_state(r, state);
-    check_state(rotating_model(setup_), state, path.string());
-    RunOutputs outputs(opt_.out_dir, setup_);
-    outputs.load(r);
-    const auto samples = r.vector<analysis::FlowSample>();
-    r.check_checksum();  // nothing of the checkpoint is used before the whole file checks out
-    c_ = counters;
-    state_ = std::move(state);
-    outputs_ = std::move(outputs);
-    flow_.restore(samples);
+    LoadedCheckpoint loaded = read_run_checkpoint(in, path.string(), setup_, opt_.out_dir);
+    c_ = loaded.counters;
+    state_ = std::move(loaded.state);
+    outputs_ = std::move(loaded.outputs);
+    flow_.restore(loaded.samples);
     log::info("resumed from {} at phase {}, t = {:.6g} s", path.string(), static_cast<int>(c_.phase), state_.time);
   }
 
@@ -517,6 +532,10 @@ class DrumRun {
 }  // namespace
 
 void request_stop() { g_stop.store(true); }
+
+void check_run_checkpoint(std::istream& in, const std::string& name, const DrumSetup& setup) {
+  (void)read_run_checkpoint(in, name, setup, std::filesystem::temp_directory_path());
+}
 
 RunResult run_drum(const DrumSetup& setup, const RunOptions& options) {
   g_stop.store(false);

@@ -4,6 +4,7 @@
 // checkpoints on request (Ctrl-C) and periodically, resumable to the same result.
 #include <cstdint>
 #include <filesystem>
+#include <istream>
 #include <optional>
 #include <string>
 
@@ -33,5 +34,10 @@ RunResult run_drum(const DrumSetup& setup, const RunOptions& options);
 
 // Asks a running run_drum to checkpoint and return (async-signal-safe).
 void request_stop();
+
+// Reads a run's checkpoint.bin from `in` exactly as --resume does and throws grancal::Error
+// naming `name` for any damage (wrong case, bad counters, an engine state that does not fit
+// the case, truncation, a bad checksum); uses and writes nothing. For the fuzz target.
+void check_run_checkpoint(std::istream& in, const std::string& name, const DrumSetup& setup);
 
 }  // namespace grancal::drum

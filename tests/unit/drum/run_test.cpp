@@ -131,6 +131,38 @@ TEST(DrumRun, ResumeRefusesAnotherCase) {
   EXPECT_THROW(run_drum(small_setup({"output.vtk_interval_s=0.1", "materials.pair.particle.particle.mu=0.6"}), again), Error);
 }
 
+// check_run_checkpoint (the fuzz target's entry) reads a checkpoint as --resume does: a real
+// one passes; one flipped byte anywhere, or a cut, is refused with the file's name.
+TEST(DrumRun, CheckpointCheckRefusesEveryDamage) {
+  const DrumSetup s = small_setup({"output.vtk_interval_s=0.1"});
+  TempDir dir("check");
+  {
+    StopWhenFileAppears stopper(dir.path() / "vtk" / "particles_00000.vtp");
+    ASSERT_TRUE(run_drum(s, quiet_options(dir.path())).interrupted);
+  }
+  const std::string bytes = file_text(dir.path() / "checkpoint.bin");
+  ASSERT_GT(bytes.size(), 1000u);
+  {
+    std::istringstream in(bytes);
+    EXPECT_NO_THROW(check_run_checkpoint(in, "good.bin", s));
+  }
+  for (std::size_t at : {std::size_t{0}, std::size_t{12}, std::size_t{40}, bytes.size() / 2, bytes.size() - 3}) {
+    std::string bad = bytes;
+    bad[at] = static_cast<char>(bad[at] ^ 0x5a);
+    std::istringstream in(bad);
+    try {
+      check_run_checkpoint(in, "bad.bin", s);
+      ADD_FAILURE() << "a flipped byte at " << at << " was accepted";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("bad.bin"), std::string::npos) << e.what();
+    }
+  }
+  std::istringstream cut(bytes.substr(0, bytes.size() / 3));
+  EXPECT_THROW(check_run_checkpoint(cut, "cut.bin", s), Error);
+  std::istringstream other(bytes);  // another case: refused by its hash
+  EXPECT_THROW(check_run_checkpoint(other, "other.bin", small_setup({"materials.pair.particle.particle.mu=0.6"})), Error);
+}
+
 TEST(DrumRun, SettleOnlyThenFromBed) {
   const DrumSetup s = small_setup();
   TempDir bed_dir("bed"), run_dir("frombed");
