@@ -100,6 +100,8 @@ async function screenshot(page, file) {
   check(await marks(page, 'angle_speed', 'measured') === 2, 'campaign: expected 2 measurements');
   check(await marks(page, 'angle_speed', 'measured_error') === 2, 'campaign: expected 2 error bars');
   check(await marks(page, 'angle_speed', 'best_fit') === 1, 'campaign: expected 1 best-fit line');
+  const samples = await marks(page, 'angle_speed', 'posterior');
+  check(samples === 20, `campaign: expected 20 posterior-sample curves, found ${samples}`);
   check(await marks(page, 'angle_speed', 'table7') === 2, 'campaign: expected 2 Table 7 runs');
   for (const [k, rpm] of [[0, '10'], [1, '30']]) {
     const at = ok.filter((r) => r.rpm === rpm).length;
