@@ -45,7 +45,10 @@ void add_synthetic_run_command(CLI::App& app) {
   sub->add_option("--from-bed", *bed, "Settled bed to start from (must exist)");
   sub->add_option("--out", run->out, "Run folder")->required();
   sub->add_option("--threads", *threads, "Threads (ignored)");
-  sub->callback([run, vars, bed] {
+  // every option's storage is owned by the callback, so it outlives parsing (--threads wrote
+  // into a freed int when `threads` was not captured: found by the sanitizer stage)
+  sub->callback([run, vars, bed, threads] {
+    (void)threads;  // accepted like `run`'s, and ignored
     run->variables = parse_vars(*vars);
     if (!bed->empty()) run->from_bed = *bed;
     campaign::run_synthetic(*run);

@@ -98,7 +98,9 @@ class GaussianProcess {  // zero-mean on standardised targets, Matern 5/2 or squ
   Eigen::VectorXd alpha_;                   // (K + diag(noise))^-1 y
   double lml_ = 0;
   Eigen::MatrixXd workspace_;               // covariance under construction (likelihood search)
-  Eigen::LLT<Eigen::MatrixXd> factor_;      // its Cholesky factorisation, storage reused
+  // its Cholesky factorisation, storage reused. Built from a 1 x 1 matrix: a default LLT
+  // leaves its info flag uninitialised, and copying an unfitted process would read it (UBSan).
+  Eigen::LLT<Eigen::MatrixXd> factor_{Eigen::MatrixXd::Identity(1, 1)};
 };
 
 }  // namespace grancal::calibration

@@ -94,11 +94,16 @@ std::size_t read_video(const fs::path& file, const VideoSettings& s,
                        const std::function<void(std::size_t, const cv::Mat&)>& visit) {
   if (!fs::is_regular_file(file)) throw Error(fmt::format("video '{}' does not exist or is not a file", file.string()));
   if (s.stride == 0) throw ParameterError("video stride", "must be >= 1");
+  // FFmpeg reads every common container and codec; OpenCV's own reader the Motion-JPEG AVIs
+  // it writes. Named rather than CAP_ANY, which also probes GStreamer and its camera plugins
+  // for a file (slow, and they leak at start-up: LeakSanitizer in ./test.sh).
   cv::VideoCapture cap;
-  try {
-    cap.open(file.string(), cv::CAP_ANY);
-  } catch (const cv::Exception& e) {
-    throw Error(fmt::format("video '{}' cannot be opened: {}", file.string(), e.what()));
+  for (const int backend : {cv::CAP_FFMPEG, cv::CAP_OPENCV_MJPEG}) {
+    try {
+      if (cap.open(file.string(), backend)) break;
+    } catch (const cv::Exception& e) {
+      throw Error(fmt::format("video '{}' cannot be opened: {}", file.string(), e.what()));
+    }
   }
   if (!cap.isOpened()) throw Error(fmt::format("video '{}' cannot be opened or decoded (no backend reads it)", file.string()));
   std::size_t index = 0, used = 0;
