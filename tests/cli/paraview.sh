@@ -17,6 +17,11 @@ if [ -z "${DISPLAY:-}" ]; then
   command -v xvfb-run >/dev/null || { echo "SKIP: no X display and no xvfb-run (Debian package xvfb)"; exit 77; }
   run_pv=(xvfb-run -a -s "-screen 0 1024x768x24" pvbatch)
 fi
+# Debian's paraview needs python3-paraview for its Python, which replaces python3-vtk9
+# (grancal's test package; python3-paraview brings the same vtkmodules)
+echo "import paraview.simple" >"$work/probe.py"
+"${run_pv[@]}" "$work/probe.py" >"$work/probe.log" 2>&1 || {
+  echo "SKIP: pvbatch cannot import paraview.simple (install python3-paraview): $(tail -n 1 "$work/probe.log")"; exit 77; }
 check() { "${run_pv[@]}" "$root/tests/cli/paraview/check_in_paraview.py" "$work/out" "$work/view.png" >"$work/pv.log" 2>&1; }
 # a second try only when the X server itself did not start (xvfb-run's display race)
 check || { grep -q "Xvfb failed to start" "$work/pv.log" && sleep 2 && check; } || {
