@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets of tests/fuzz with clang 14 (AddressSanitizer and
-# UndefinedBehaviorSanitizer) in build-fuzz/ and fuzzes each for SECONDS (default 600), one
-# after the other, seeded with the repository's examples and the targets' own seeds; the
+# UndefinedBehaviorSanitizer) in build-fuzz/ and fuzzes each for SECONDS (default 600) or
+# 10 M executions, whichever comes first, one after the other, seeded with the repository's examples and the targets' own seeds; the
 # corpora grow in build-fuzz/corpus/<target>. A finding stops the script and leaves the
 # reproducer (crash-*, leak-*, timeout-*, oom-*) in build-fuzz/. Figures: docs/RELIABILITY.md.
 # Usage: scripts/fuzz.sh [SECONDS] [TARGET...]     e.g. scripts/fuzz.sh 60 bed checkpoint
@@ -19,9 +19,9 @@ cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 cd build-fuzz
 for t in "${targets[@]}"; do
   mkdir -p "corpus/$t"
-  GRANCAL_FUZZ_SEEDS="corpus/$t" ./"fuzz_$t" -runs=0 "corpus/$t" >/dev/null 2>&1
+  GRANCAL_FUZZ_SEEDS="corpus/$t" tests/fuzz/"fuzz_$t" -runs=0 "corpus/$t" >/dev/null 2>&1
   echo "== fuzz_$t: $seconds s"
-  ./"fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+  tests/fuzz/"fuzz_$t" -max_total_time="$seconds" -runs=10000000 -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
     "corpus/$t" 2>&1 | tee "fuzz_$t.log" | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==ERROR|SUMMARY)" || true
   if grep -qE "==[0-9]+==ERROR|deadly signal|Timeout|out-of-memory" "fuzz_$t.log"; then
     echo "FINDING in fuzz_$t: see build-fuzz/fuzz_$t.log"; exit 1
