@@ -11,20 +11,12 @@
 #include "grancal/core/log.hpp"
 #include "grancal/drum/run.hpp"
 #include "seeds.hpp"
+#include "tiny_drum.hpp"
 
 namespace grancal::fuzz {
-namespace {
-
-const drum::DrumSetup& setup() {
-  static const drum::DrumSetup s = drum::make_setup(spec::parse_case(tiny_case, "tiny.toml", {}));
-  return s;
-}
-
-}  // namespace
-
 void fuzz_one(std::string_view input) {
   std::istringstream in{std::string(input)};
-  drum::check_run_checkpoint(in, "checkpoint.bin", setup());
+  drum::check_run_checkpoint(in, "checkpoint.bin", tiny_setup());
 }
 
 std::vector<std::string> fuzz_seeds() {
@@ -47,7 +39,7 @@ std::vector<std::string> fuzz_seeds() {
   });
   const log::Level was = log::level();
   log::set_level(log::Level::error);
-  const drum::RunResult r = drum::run_drum(setup(), o);
+  const drum::RunResult r = drum::run_drum(tiny_setup(), o);
   log::set_level(was);
   done.store(true);
   stopper.join();
