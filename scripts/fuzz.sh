@@ -23,7 +23,7 @@ for t in "${targets[@]}"; do
   echo "== fuzz_$t: $seconds s"
   tests/fuzz/"fuzz_$t" -max_total_time="$seconds" -runs=10000000 -timeout=10 -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
     "corpus/$t" 2>&1 | tee "fuzz_$t.log" | grep -E "^(#[0-9]+ +DONE|stat::number_of_executed_units|stat::peak_rss|==[0-9]+==ERROR|SUMMARY)" || true
-  if grep -qE "==[0-9]+==ERROR|deadly signal|Timeout|out-of-memory" "fuzz_$t.log"; then
+  if grep -qE "==[0-9]+== ?ERROR|deadly signal|[Tt]imeout after|out-of-memory|SUMMARY: libFuzzer" "fuzz_$t.log"; then
     echo "FINDING in fuzz_$t: see build-fuzz/fuzz_$t.log"; exit 1
   fi
 done

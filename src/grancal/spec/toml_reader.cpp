@@ -77,7 +77,10 @@ std::vector<std::string> close_matches(std::string_view key, const std::set<std:
   const auto [parent, leaf] = split(key);
   std::vector<std::pair<std::size_t, std::string>> scored;
   for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(key, c);
+    // the distance is at least the lengths' difference: past the limit, no need to compute it
+    // (a megabyte-long junk key is then as cheap as a typo: found by fuzz_case_toml)
+    const std::size_t gap = key.size() > c.size() ? key.size() - c.size() : c.size() - key.size();
+    const std::size_t d = gap > limit ? gap : edit_distance(key, c);
     const auto [c_parent, c_leaf] = split(c);
     const bool same_stem = c_parent == parent && leaf.size() >= 2 && (c_leaf.starts_with(leaf) || leaf.starts_with(c_leaf));
     if (d <= limit || same_stem) scored.emplace_back(d, c);
