@@ -61,7 +61,9 @@ view.CameraViewUp = view_up
 view.ResetCamera()
 scene = GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()
-scene.AnimationTime = particles.TimestepValues[-1] if particles.TimestepValues else 0.0  # the last frame; play to see the run
+times = particles.TimestepValues  # a list, or one number for a single frame
+times = list(times) if hasattr(times, "__len__") else [times]
+scene.AnimationTime = times[-1] if times else 0.0  # the last frame; play to see the run
 shown.RescaleTransferFunctionToDataRange(False, True)  # the colour scale of that frame's speeds
 Render()
 )py",
