@@ -40,6 +40,7 @@ struct AnalyzeOptions {
   double radius = 0, depth = 0, rpm = 0, dt = 0, exclude_wall_fraction = 0.15, from_time = 0, front_layer = 0;
   bool from_time_given = false, frames = false;
   bool json = false;
+  bool png_bare = false;  // --png without the fitted line (a picture to measure with `grancal photo`)
 };
 
 Vec3 parse_center(const std::string& text) {
@@ -294,7 +295,10 @@ void run_analyze(const AnalyzeOptions& o) {
     img.labels.angle_text = fmt::format("line-fit angle of this snapshot {:.2f}{}; {}", drawn.angle.angle_deg, io::degree_sign,
                                         fmt::format("headline {:.2f} {} {:.2f}{}", s.headline.stats.mean, io::plus_minus_sign,
                                                     s.headline.stats.stderr_mean, io::degree_sign));
-    analysis::write_cross_section_png(o.png, *src.last, analyzer.frame(), &drawn.angle, img);
+    // with --front-layer the picture shows the layer measured, as a camera would see it alone
+    const io::Snapshot shown =
+        o.front_layer > 0 ? analysis::front_layer_of(*src.last, analyzer.frame(), o.front_layer) : *src.last;
+    analysis::write_cross_section_png(o.png, shown, analyzer.frame(), o.png_bare ? nullptr : &drawn.angle, img);
   }
   if (!o.series.empty()) analysis::write_flow_series(o.series, analyzer.samples());
   if (o.json) {
@@ -327,9 +331,13 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--rpm", opts->rpm, "drum speed in rev/min (Froude number, wall slip, regime)");
   cmd->add_option("--dt", opts->dt, "LIGGGHTS timestep in s (dump time = step * dt)");
   cmd->add_option("--exclude-wall-fraction", opts->exclude_wall_fraction,
-                  "share of the surface length left out of the fit at each wall")
+                  "share of the surface's chord (where its fitted line meets the drum) left out of the fit at each wall")
       ->default_str("0.15");
-  cmd->add_option("--png", opts->png, "write a cross-section image of the last snapshot");
+  CLI::Option* png = cmd->add_option("--png", opts->png, "write a cross-section image of the last snapshot");
+  cmd->add_flag("--png-bare", opts->png_bare,
+                "draw no fitted line into the --png picture (the angle stays in the caption below the drum): a "
+                "picture of the bed to measure with `grancal photo`, with no answer drawn into it")
+      ->needs(png);
   cmd->add_option("--colour-by", opts->colour_by, "image colours: speed or type")->check(CLI::IsMember({"speed", "type"}));
   cmd->add_flag("--json", opts->json, "print JSON instead of text");
   cmd->add_option("--series", opts->series, "write the measurement of every sample to this CSV file (angle.csv's columns)");
@@ -342,7 +350,7 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_option("--front-layer", opts->front_layer,
                   "measure only the particles within this many diameters of the front end wall (-axis: the side "
                   "snapshot.png and a camera through the front plate look from), to compare with `grancal photo`; "
-                  "measures snapshots (a run folder's VTK frames)");
+                  "measures snapshots (a run folder's VTK frames); --png then draws that layer alone");
   cmd->callback([opts] { run_analyze(*opts); });
 }
 

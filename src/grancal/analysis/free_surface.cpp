@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fmt/format.h>
 
 #include "grancal/core/constants.hpp"
@@ -175,6 +176,18 @@ SurfaceProfile measure_free_surface(const io::Snapshot& s, const DrumFrame& fram
                             used.size(), threshold));
   }
   return out;
+}
+
+io::Snapshot front_layer_of(const io::Snapshot& s, const DrumFrame& frame, double diameters) {
+  require_positive("front layer diameters", diameters);
+  if (s.empty()) return s;
+  const AxialRange range = front_layer_range(s, frame, diameters * 2.0 * io::mean_radius(s));
+  std::vector<std::uint8_t> keep(s.size(), 0);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const double axial = frame.project(s.position[i]).s;
+    keep[i] = axial >= range.from && axial <= range.to;
+  }
+  return io::subset(s, keep);
 }
 
 double surface_height(const SurfaceProfile& p, double u) {

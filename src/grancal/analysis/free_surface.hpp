@@ -46,6 +46,10 @@ struct SurfaceProfile {
 SurfaceProfile measure_free_surface(const io::Snapshot& snapshot, const DrumFrame& frame,
                                     const SurfaceSettings& settings = {});
 
+// The particles of `snapshot` within `diameters` mean diameters of the front end wall (the
+// layer that front_layer_diameters measures), e.g. to draw only that layer.
+io::Snapshot front_layer_of(const io::Snapshot& snapshot, const DrumFrame& frame, double diameters);
+
 // Height of the surface at u by linear interpolation between profile points (clamped).
 double surface_height(const SurfaceProfile& profile, double u);
 

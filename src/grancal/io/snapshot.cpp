@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <string>
 
 #include "grancal/core/error.hpp"
 
@@ -59,6 +60,26 @@ double mean_radius(const Snapshot& s) {
   double sum = 0.0;
   for (double r : s.radius) sum += r;
   return sum / static_cast<double>(s.radius.size());
+}
+
+Snapshot subset(const Snapshot& s, const std::vector<std::uint8_t>& keep) {
+  if (keep.size() != s.size())
+    throw Error("snapshot subset: " + std::to_string(keep.size()) + " flags for " + std::to_string(s.size()) + " particles");
+  Snapshot out;
+  out.time = s.time;
+  auto pick = [&](const auto& from, auto& to) {
+    if (from.empty()) return;
+    for (std::size_t i = 0; i < keep.size(); ++i)
+      if (keep[i]) to.push_back(from[i]);
+  };
+  pick(s.id, out.id);
+  pick(s.type, out.type);
+  pick(s.position, out.position);
+  pick(s.velocity, out.velocity);
+  pick(s.omega, out.omega);
+  pick(s.force, out.force);
+  pick(s.radius, out.radius);
+  return out;
 }
 
 }  // namespace grancal::io

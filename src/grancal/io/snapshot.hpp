@@ -36,4 +36,7 @@ void validate(const Snapshot& snapshot, const std::string& source);
 // Mean particle radius; throws grancal::Error for an empty snapshot.
 double mean_radius(const Snapshot& snapshot);
 
+// The particles i with keep[i] != 0, every array kept in step (keep.size() == size()).
+Snapshot subset(const Snapshot& snapshot, const std::vector<std::uint8_t>& keep);
+
 }  // namespace grancal::io
