@@ -122,7 +122,7 @@ void add_photo_command(CLI::App& app) {
       ->check(CLI::IsMember({"bright", "dark", "auto"}));
   cmd->add_option("--roll", opts->roll, "camera roll in degrees: a level line shows rising to the right by this much");
   cmd->add_option("--exclude-wall-fraction", opts->exclude_wall_fraction,
-                  "share of the surface left out at each wall (as analyze's)");
+                  "share of the surface's chord left out at each wall (as analyze's)");
   cmd->callback([opts] { run(*opts); });
 }
 

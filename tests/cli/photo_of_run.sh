@@ -2,15 +2,17 @@
 # A photo of a simulated run's bed against `grancal analyze` of the same bed (issue "Angle
 # of repose from photographs", item 6): the quick drum (2,000 DEM spheres, 30 rpm) runs one
 # revolution with a VTK frame every 0.1 s. Each frame of the steady second half (t >= 1 s,
-# 11 frames) is drawn as the camera through the front plate sees it (`analyze FRAME --png`,
-# the picture of snapshot.png: every particle, the front-most on top) and measured by
-# `grancal photo`. The same frames are measured by `grancal analyze --from-time 0.99` over
-# the particles the picture draws: every one, the end-wall layers included
-# (`--front-layer 100`, deeper than the drum). Their mean line-fit angles agree within 1 deg
-# and name the same high side. The front layer alone (`--front-layer 1`) is printed: it
-# reads 1.3-1.7 deg steeper than the photo here (docs/PHOTOS.md), so the issue's "front
-# layer within 1 deg" is not met on this bed. One frame alone is not enough: a single
-# picture and a single layer differ by up to 2 deg from frame to frame.
+# 11 frames) is drawn as the camera through the front plate sees it (`analyze FRAME --png
+# --png-bare`, the picture of snapshot.png without the fitted line: every particle, the
+# front-most on top) and measured by `grancal photo`. The same frames are measured by
+# `grancal analyze --from-time 0.99` over the particles the picture draws: every one, the
+# end-wall layers included (`--front-layer 100`, deeper than the drum). Their mean line-fit
+# angles agree within 1 deg and name the same high side. Printed, not held: the front layer
+# alone (`--front-layer 1`), analysed and photographed (its pictures drawn alone). Next to
+# the plate the bed stands about 2 deg steeper than the envelope that the camera sees over
+# the whole depth, and a photo of that single ragged layer reads 1.5 +- 0.7 deg above its
+# analysis (docs/PHOTOS.md): the issue's "front layer within 1 deg" is not met on this bed.
+# One frame alone says little: a single picture and a single layer differ by up to 4 deg.
 # Usage: bash photo_of_run.sh <grancal> <repo-root>
 set -euo pipefail
 grancal=$1; root=$2
@@ -28,25 +30,31 @@ for d in ET.parse(pvd).getroot().iter("DataSet"):
 PY
 )
 [ ${#frames[@]} -ge 8 ] || { echo "FAIL: expected about 11 frames at t >= 1 s, found ${#frames[@]}"; exit 1; }
-mkdir "$work/pictures"
+mkdir "$work/pictures" "$work/layer"
 for f in "${frames[@]}"; do
-  "$grancal" analyze "$f" --case "$work/out/case.toml" --png "$work/pictures/$(basename "$f" .vtp).png" >/dev/null 2>>"$work/alog" || {
+  "$grancal" analyze "$f" --case "$work/out/case.toml" --png "$work/pictures/$(basename "$f" .vtp).png" --png-bare >/dev/null 2>>"$work/alog" || {
     cat "$work/alog"; echo "FAIL: analyze --png $f"; exit 1; }
+  "$grancal" analyze "$f" --case "$work/out/case.toml" --front-layer 1 --png "$work/layer/$(basename "$f" .vtp).png" --png-bare \
+    >/dev/null 2>>"$work/alog" || { cat "$work/alog"; echo "FAIL: analyze --front-layer 1 --png $f"; exit 1; }
 done
 "$grancal" photo "$work/pictures/*.png" --json >"$work/photo.json" 2>"$work/plog" || {
   cat "$work/plog"; echo "FAIL: grancal photo of the pictures"; exit 1; }
+"$grancal" photo "$work/layer/*.png" --json >"$work/photo_layer.json" 2>>"$work/plog" || {
+  cat "$work/plog"; echo "FAIL: grancal photo of the front layer's pictures"; exit 1; }
 "$grancal" analyze "${frames[@]}" --case "$work/out/case.toml" --front-layer 1 --from-time 0.99 --json >"$work/front.json" 2>>"$work/alog" || {
   cat "$work/alog"; echo "FAIL: analyze --front-layer"; exit 1; }
 "$grancal" analyze "${frames[@]}" --case "$work/out/case.toml" --front-layer 100 --from-time 0.99 --json >"$work/whole.json" 2>>"$work/alog"
-python3 - "$work/photo.json" "$work/front.json" "$work/whole.json" "$work/out/summary.json" ${#frames[@]} <<'PY'
+python3 - "$work/photo.json" "$work/front.json" "$work/whole.json" "$work/out/summary.json" "$work/photo_layer.json" \
+  ${#frames[@]} <<'PY'
 import json, sys
-photo, front, whole, summary = (json.load(open(p)) for p in sys.argv[1:5])
-n = int(sys.argv[5])
-p, f, w = photo["angle_deg"], front["angle_deg"], whole["angle_deg"]
-print("%d frames: photo %.2f +- %.2f deg (high side %s); analyze of every particle drawn %.2f +- %.2f, of the front "
-      "layer %.2f +- %.2f; the run's headline %.2f"
-      % (n, p["mean"], p["stderr"], photo["high_side"], w["mean"], w["stderr"], f["mean"], f["stderr"],
-         summary["angle_deg"]["mean"]))
+photo, front, whole, summary, layer = (json.load(open(p)) for p in sys.argv[1:6])
+n = int(sys.argv[6])
+p, f, w, pl = photo["angle_deg"], front["angle_deg"], whole["angle_deg"], layer["angle_deg"]
+print("%d frames: photo %.2f +- %.2f deg (high side %s); analyze of every particle drawn %.2f +- %.2f; the front "
+      "layer: analyze %.2f +- %.2f, photo of it drawn alone %.2f +- %.2f; the run's headline %.2f"
+      % (n, p["mean"], p["stderr"], photo["high_side"], w["mean"], w["stderr"], f["mean"], f["stderr"], pl["mean"],
+         pl["stderr"], summary["angle_deg"]["mean"]))
+assert pl["frames"] == n, (pl["frames"], n)
 assert p["frames"] == n and w["samples"] == n and f["samples"] == n, (p["frames"], w["samples"], f["samples"], n)
 assert front["source"]["front_layer_diameters"] == 1, front["source"]
 assert abs(p["mean"] - w["mean"]) <= 1.0, ("photo and analyze of the same particles differ by more than 1 deg", p["mean"], w["mean"])

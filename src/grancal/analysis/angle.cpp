@@ -1,6 +1,8 @@
 #include "grancal/analysis/angle.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <fmt/format.h>
 
 #include "grancal/core/constants.hpp"
@@ -53,6 +55,22 @@ double parabola_curvature(const SurfaceProfile& p, double u_from, double u_to) {
   return 2 * c2 / std::pow(1 + c1 * c1, 1.5);  // kappa = y'' / (1 + y'^2)^(3/2) at u0
 }
 
+struct Chord {
+  double from = 0, to = 0;  // u of the two points where the line meets the circle
+};
+
+// The line v = a + b u meets u^2 + v^2 = R^2 where (1 + b^2) u^2 + 2 a b u + a^2 - R^2 = 0.
+std::optional<Chord> chord_of_line(const LineFit& line, double radius) {
+  const double a = line.intercept, b = line.slope;
+  const double qa = 1 + b * b, qb = 2 * a * b, qc = a * a - radius * radius;
+  const double disc = qb * qb - 4 * qa * qc;
+  if (!(disc > 0)) return std::nullopt;
+  const double root = std::sqrt(disc);
+  return Chord{(-qb - root) / (2 * qa), (-qb + root) / (2 * qa)};
+}
+
+constexpr int max_chord_iterations = 20;
+
 }  // namespace
 
 LineFit fit_line(const SurfaceProfile& p, double u_from, double u_to, std::size_t min_points) {
@@ -81,11 +99,29 @@ AngleMeasurement measure_angle(const SurfaceProfile& p, double drum_radius, cons
     throw ParameterError("exclude_wall_fraction", settings.exclude_wall_fraction, "a share in [0, 0.45] at each wall");
   }
   if (p.u.size() < 3) throw Error("surface fit: the surface profile holds fewer than 3 points");
-  const double length = p.u.back() - p.u.front();
+  if (!(drum_radius > 0)) throw ParameterError("drum_radius", drum_radius, "a radius > 0");
+  const double f = settings.exclude_wall_fraction;
   AngleMeasurement m;
-  m.u_from = p.u.front() + settings.exclude_wall_fraction * length;
-  m.u_to = p.u.back() - settings.exclude_wall_fraction * length;
+  // Start from the measured surface's extent, then take the central part of the chord that
+  // the fitted line cuts from the drum circle (angle.hpp) until the part stops moving.
+  m.u_from = p.u.front() + f * (p.u.back() - p.u.front());
+  m.u_to = p.u.back() - f * (p.u.back() - p.u.front());
   m.fit = fit_line(p, m.u_from, m.u_to);
+  for (int iteration = 0; iteration < max_chord_iterations; ++iteration) {
+    const auto chord = chord_of_line(m.fit, drum_radius);
+    if (!chord) break;  // the line misses the drum: keep the surface's extent
+    const double length = chord->to - chord->from;
+    const double from = std::max(p.u.front(), chord->from + f * length);
+    const double to = std::min(p.u.back(), chord->to - f * length);
+    if (!(to > from) || (from == m.u_from && to == m.u_to)) break;
+    const Sums s = sums_between(p, from, to);
+    if (s.n < 3) break;
+    m.u_from = from, m.u_to = to;
+    const LineFit refit = fit_line(p, from, to);
+    const bool settled = refit.points == m.fit.points && std::abs(refit.slope - m.fit.slope) <= 1e-12 * (1 + std::abs(m.fit.slope));
+    m.fit = refit;
+    if (settled) break;
+  }
   m.angle_deg = degrees(std::atan(std::abs(m.fit.slope)));
   m.high_side = m.fit.slope >= 0 ? 1 : -1;
 

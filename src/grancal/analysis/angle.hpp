@@ -1,7 +1,13 @@
 #pragma once
 // The bed's inclination from its free surface profile (free_surface.hpp).
-//  - angle: least-squares line v = a + b u over the central part of the surface, i.e. the
-//    measured surface's u range less exclude_wall_fraction of its length at EACH end;
+//  - angle: least-squares line v = a + b u over the central part of the surface: the chord
+//    that the fitted line cuts from the drum circle u^2 + v^2 = R^2 (u, v about the axis),
+//    less exclude_wall_fraction of the chord's length at EACH end (and never beyond the
+//    measured surface). The part and the line are found together: a first fit over the
+//    measured surface's extent less that fraction, then refits on the chord's central part
+//    until it holds the same points. Tied to the drum and not to where a method stops seeing
+//    the surface near the walls, the part is the same for a simulation's grid and a photo's
+//    pixels (and a bed that climbs the wall at its high end adds no points at the wall).
 //    angle = atan|b|, reported positive, with high_side = sign(b) (+1: high at +u).
 //  - upper / lower angles: the same fit on the upper and lower thirds of that central
 //    part; upper_lower_mean_deg is their mean (what the thesis, after Xu et al. 2010, calls
@@ -18,7 +24,7 @@
 namespace grancal::analysis {
 
 struct AngleSettings {
-  double exclude_wall_fraction = 0.15;  // share of the surface length left out at each wall, [0, 0.45]
+  double exclude_wall_fraction = 0.15;  // share of the chord's length left out at each wall, [0, 0.45]
 };
 
 struct LineFit {
@@ -41,7 +47,8 @@ struct AngleMeasurement {
 LineFit fit_line(const SurfaceProfile& profile, double u_from, double u_to, std::size_t min_points = 3);
 
 // Throws grancal::Error if the central part holds fewer than 3 surface points (6 for the
-// thirds: those angles are then copies of the main angle, see the comment in angle.cpp).
+// thirds: those angles are then copies of the main angle, see the comment in angle.cpp),
+// and ParameterError for a drum_radius that is not > 0.
 AngleMeasurement measure_angle(const SurfaceProfile& profile, double drum_radius, const AngleSettings& settings = {});
 
 }  // namespace grancal::analysis

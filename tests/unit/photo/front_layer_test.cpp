@@ -6,14 +6,11 @@
 // camera sees) is measured by
 // analysis::measure_free_surface + measure_angle, as `grancal analyze` does. The photo's
 // angle agrees with the analysis within 1 deg, and the high side is the same.
-// The upper and lower angles (fits on the thirds of the central part) are printed, not
-// held: where the bed thins out at the low wall the simulation's grid keeps no column
-// with fewer than two dense nodes (about 2 d of bed) while the photo sees the surface down
-// to the wall, so the two central parts, and with them the thirds, start up to ~2 d apart.
-// The beds stay at 30-45 deg with their high end below the drum's top: a steeper or deeper
-// bed whose high end climbs the wall gives the simulation's free_surface grid columns
-// bounded by the wall, which it counts as surface (the photo does not), and the two fits
-// then differ by more (docs/PHOTOS.md).
+// Both fit the central part of the chord that their line cuts from the drum circle
+// (analysis/angle.hpp), so the two regions coincide although the simulation's grid keeps no
+// column with less than about 2 d of bed at the low wall while the photo sees the surface
+// down to it; the regions are held within 0.5 mm. The upper and lower angles (fits on a
+// third of the part, a few columns of a ragged surface each) are printed, not held.
 #include <cmath>
 #include <cstdio>
 #include <gtest/gtest.h>
@@ -80,6 +77,8 @@ TEST(FrontLayer, PhotoOfASimulatedBedAgreesWithItsAnalysis) {
     std::printf("[ info ]   fit region photo %.4f..%.4f m, front layer %.4f..%.4f m\n", v.photo.u_from / px_per_m,
                 v.photo.u_to / px_per_m, v.front_layer.u_from, v.front_layer.u_to);
     EXPECT_NEAR(v.photo.angle_deg, v.front_layer.angle_deg, 1.0) << slope;
+    EXPECT_NEAR(v.photo.u_from / px_per_m, v.front_layer.u_from, 0.0005) << slope;
+    EXPECT_NEAR(v.photo.u_to / px_per_m, v.front_layer.u_to, 0.0005) << slope;
     EXPECT_EQ(v.photo.high_side, v.front_layer.high_side);
   }
 }
