@@ -309,9 +309,12 @@ void add_region(Page& page, const CampaignFolder& f) {
   const json* ident = find_at(f.analysis, "identifiability");
   if (ident == nullptr && post != nullptr) ident = find_at(*post, "identifiability");
   if (ident != nullptr && ident->is_object()) {
-    if (const json* s = find_at(*ident, "summary"); s != nullptr && s->is_string()) lines.push_back(s->get<std::string>());
+    // "lines" holds each parameter's verdict (what "summary" joins into one sentence), the
+    // trade-offs and the further measurements: show the summary only when there are no lines
     if (const json* ls = find_at(*ident, "lines"); ls != nullptr && ls->is_array())
       for (const json& l : *ls) if (l.is_string()) lines.push_back(l.get<std::string>());
+    if (const json* s = find_at(*ident, "summary"); lines.empty() && s != nullptr && s->is_string())
+      lines.push_back(s->get<std::string>());
   } else if (ident != nullptr && ident->is_string()) {
     lines.push_back(ident->get<std::string>());
   }

@@ -64,6 +64,28 @@ TEST(CampaignPage, InProgressThePageReloadsAndShowsTheMeasurements) {
   EXPECT_EQ(campaign_page_html(d.path(), ctx).find("http-equiv=\"refresh\""), std::string::npos);
 }
 
+// calibration.json's identifiability gives each parameter's verdict twice: joined in
+// "summary" and one by one in "lines" (with the trade-offs); the page says each once.
+TEST(CampaignPage, TheIdentifiabilityStatementSaysEachVerdictOnce) {
+  test::ScratchDir d("identifiability");
+  make_store(d, {record(1, 10, {0.1, 0.5}, "ok", 35.0)});
+  d.write("calibration.json", R"j({"analysis": {"identifiability": {
+    "summary": "rolling pinned to 0.2-0.4 (95 %); static only bounded below, >= 0.3",
+    "lines": ["rolling pinned to 0.2-0.4 (95 %)", "static only bounded below, >= 0.3",
+              "rolling and static trade off (correlation -0.70)"]}}})j");
+  const std::string h = campaign_page_html(d.path());
+  auto count = [&](const std::string& what) {
+    std::size_t n = 0;
+    for (std::size_t at = h.find(what); at != std::string::npos; at = h.find(what, at + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("rolling pinned to 0.2-0.4 (95 %)"), 1u);
+  EXPECT_EQ(count("static only bounded below"), 1u);
+  EXPECT_EQ(count("trade off (correlation -0.70)"), 1u);
+  d.write("calibration.json", R"j({"analysis": {"identifiability": {"summary": "rolling pinned to 0.2-0.4 (95 %)"}}})j");
+  EXPECT_NE(campaign_page_html(d.path()).find("rolling pinned to 0.2-0.4 (95 %)"), std::string::npos);  // no lines: the summary
+}
+
 TEST(CampaignPage, NoFinishedRunGivesAPageThatSaysSo) {
   test::ScratchDir d("nothing");
   make_store(d, {});
