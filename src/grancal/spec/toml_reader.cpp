@@ -144,10 +144,11 @@ void TableReader::fail_missing(std::initializer_list<std::string_view> wanted, c
     std::set<std::string> candidates;
     for (auto key : wanted) candidates.insert(key_path(key));
     for (auto&& [key, node] : *table_) {
+      if (used_.contains(key.str())) continue;
       const std::string full = key_path(key.str());
-      if (used_.contains(key.str()) || close_matches(full, candidates).empty()) continue;
-      throw InputError(to_where(key.source(), file_),
-                       fmt::format("unknown key '{}' (did you mean '{}'?)", full, close_matches(full, candidates)[0]));
+      const std::vector<std::string> matches = close_matches(full, candidates);
+      if (matches.empty()) continue;
+      throw InputError(to_where(key.source(), file_), fmt::format("unknown key '{}' (did you mean '{}'?)", full, matches[0]));
     }
   }
   fail(message);
