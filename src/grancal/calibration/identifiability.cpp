@@ -90,10 +90,12 @@ json further_measurements(const Posterior& post, const IdentifiabilityInput& in,
     const std::string& label = in.labels[k];
     if (best < in.candidates.size() && best_score >= 1.0) {
       const Query& q = in.candidates[best];
-      const std::string obs = in.observable_names[static_cast<std::size_t>(q.observable)];
+      const auto o = static_cast<std::size_t>(q.observable);
+      const std::string obs = in.observable_names[o];
+      const std::string unit = o < in.observable_units.size() ? in.observable_units[o] : std::string("deg");
       const std::string text = fmt::format(
-          "to pin {}: measure the {} at {} {} (across the credible region it moves by +-{} deg, correlation {:.2f} with {})",
-          label, obs, num(q.condition), in.condition_unit, num(best_spread), best_corr, label);
+          "to pin {}: measure the {} at {} {} (across the credible region it moves by +-{}{}, correlation {:.2f} with {})",
+          label, obs, num(q.condition), in.condition_unit, num(best_spread), unit.empty() ? "" : " " + unit, best_corr, label);
       out.push_back({{"parameter", post.options().names[k]}, {"observable", obs}, {"condition", q.condition},
                      {"score", best_score}, {"spread", best_spread}, {"correlation", best_corr}, {"text", text}});
       lines.push_back(text);

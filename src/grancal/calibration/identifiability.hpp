@@ -29,9 +29,13 @@ namespace grancal::calibration {
 struct IdentifiabilityInput {
   std::vector<std::string> labels;            // readable parameter names ("sliding friction")
   std::vector<std::string> observable_names;  // "angle", "upper_angle", ...
-  std::vector<Query> candidates;              // what the runs give that was not measured
+  // What the runs give that was not measured. An observable of which no condition measured a
+  // value is scored against the median uncertainty of all measurements, so it must share
+  // their unit.
+  std::vector<Query> candidates;
   std::string condition_unit = "rpm";
   int draws = 300;
+  std::vector<std::string> observable_units;  // by observable, for the text ("" for none); empty: "deg" for all
 };
 
 // JSON: {parameters: [{name, label, kind, interval_95, interval_68, map, text}], trade_offs:

@@ -266,8 +266,11 @@ Condition read_condition(const toml::table& t, const std::string& file, std::siz
     const char* u_key;
     int observable;
   };
-  for (const auto& [value_key, u_key, observable] : {Extra{"upper_angle_deg", "upper_uncertainty_deg", 1},
-                                                     Extra{"lower_angle_deg", "lower_uncertainty_deg", 2}}) {
+  for (const auto& [value_key, u_key, observable] :
+       {Extra{"upper_angle_deg", "upper_uncertainty_deg", observable_upper_angle},
+        Extra{"lower_angle_deg", "lower_uncertainty_deg", observable_lower_angle},
+        Extra{"curvature", "curvature_uncertainty", observable_curvature},
+        Extra{"first_avalanche_angle_deg", "first_avalanche_uncertainty_deg", observable_first_avalanche}}) {
     const std::optional<double> v = r.number(value_key), u = r.number(u_key);
     if (!v && !u) continue;
     if (!v || !u || !(*u > 0))
@@ -326,6 +329,12 @@ void check_whole(const CampaignSpec& s, const SourceLocation& top) {
                                         "weighted objective need it; set [answer] acceptable_region = false to do without)", c.rpm));
   }
   if (s.experiment.kind == ExperimentKind::synthetic) {
+    for (const Condition& c : s.conditions)
+      for (const ExtraObservable& e : c.extra)
+        if (e.observable == observable_curvature || e.observable == observable_first_avalanche)
+          throw InputError(top, fmt::format("condition rpm {}: a synthetic experiment gives no {} (only the angle and its "
+                                            "upper and lower angles); measure it with experiment.kind = \"drum\"",
+                                            c.rpm, observable_names()[static_cast<std::size_t>(e.observable)]));
     std::vector<std::string> vars = s.parameter_names();
     vars.push_back("rpm");
     Expression check(s.experiment.synthetic.angle_formula, vars);
@@ -339,7 +348,7 @@ void check_whole(const CampaignSpec& s, const SourceLocation& top) {
 }  // namespace
 
 const std::vector<std::string>& observable_names() {
-  static const std::vector<std::string> names = {"angle", "upper_angle", "lower_angle"};
+  static const std::vector<std::string> names = {"angle", "upper_angle", "lower_angle", "curvature", "first_avalanche_angle"};
   return names;
 }
 

@@ -41,9 +41,16 @@ struct Design {
 };
 
 // A further measured observable of a condition (the posterior's likelihood takes it).
+// The observables a run gives and a condition may measure (indices into observable_names()).
+constexpr int observable_angle = 0;            // the mean dynamic angle (deg)
+constexpr int observable_upper_angle = 1;      // the upper and lower angles of the surface (deg):
+constexpr int observable_lower_angle = 2;      //   an S-shaped surface's two ends, summary.json angle_deg
+constexpr int observable_curvature = 3;        // kappa R over the window (1), summary.json features
+constexpr int observable_first_avalanche = 4;  // the angle at the first avalanche (deg), summary.json
+
 struct ExtraObservable {
-  int observable = 1;      // 1 = upper angle, 2 = lower angle (see observable_names())
-  double value_deg = 0.0;
+  int observable = observable_upper_angle;  // see observable_names()
+  double value_deg = 0.0;                   // in the observable's unit (curvature: kappa R, 1)
   double uncertainty_deg = 0.0;
 };
 
@@ -63,12 +70,11 @@ struct Condition {
   double angle_deg = 0.0;
   std::optional<double> uncertainty_deg;  // 1-sigma of the measured angle
   double weight = 1.0;
-  std::vector<ExtraObservable> extra;     // upper_angle_deg / lower_angle_deg with their uncertainties
+  std::vector<ExtraObservable> extra;     // upper / lower / first-avalanche angles, curvature, with their uncertainties
   std::optional<PhotoSource> photos;
 };
 
-// Observables a run gives and a condition may measure: 0 the mean dynamic angle, 1 the upper
-// and 2 the lower angle of the surface (an S-shaped surface's two ends; summary.json angle_deg).
+// Names of the observables, by index (observable_angle ... observable_first_avalanche).
 const std::vector<std::string>& observable_names();
 
 enum class ExperimentKind { drum, synthetic };

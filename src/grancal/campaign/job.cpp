@@ -186,6 +186,13 @@ RunRecord record_from_outcome(const Job& job, const JobOutcome& o) {
     // then averaged from the first avalanche + 0.1 s, or after the rise)
     const auto steady = s.find("steady_from_s");
     r.steady_from_s = steady != s.end() && steady->is_number() ? steady->get<double>() : NAN;
+    // the further observables a condition may measure (campaign_spec.hpp); null or absent: NaN
+    auto optional_number = [](const nlohmann::json& j, const char* key) {
+      const auto it = j.find(key);
+      return it != j.end() && it->is_number() ? it->get<double>() : NAN;
+    };
+    if (const auto f = s.find("features"); f != s.end() && f->is_object()) r.curvature = optional_number(*f, "curvature_normalized");
+    r.first_avalanche_deg = optional_number(s, "first_avalanche_angle_deg");
     r.simulated_s = s.value("simulated_s", 0.0);
     r.wall_s = s.value("wall_s", o.wall_s);
     r.particles = s.value("particles", 0L);

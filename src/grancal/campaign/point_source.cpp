@@ -69,9 +69,13 @@ std::vector<calibration::SimulatedValue> simulated_values(const std::vector<RunR
     if (r.status != "ok" || !std::isfinite(r.angle.mean)) continue;
     const double se = std::isfinite(r.angle.stderr_) ? r.angle.stderr_ : 0.0;
     const bool slipping = r.regime == "slipping";
-    out.push_back({r.params, r.rpm, 0, r.angle.mean, se, slipping, r.run});
-    if (std::isfinite(r.angle.upper)) out.push_back({r.params, r.rpm, 1, r.angle.upper, se, slipping, r.run});
-    if (std::isfinite(r.angle.lower)) out.push_back({r.params, r.rpm, 2, r.angle.lower, se, slipping, r.run});
+    out.push_back({r.params, r.rpm, observable_angle, r.angle.mean, se, slipping, r.run});
+    if (std::isfinite(r.angle.upper)) out.push_back({r.params, r.rpm, observable_upper_angle, r.angle.upper, se, slipping, r.run});
+    if (std::isfinite(r.angle.lower)) out.push_back({r.params, r.rpm, observable_lower_angle, r.angle.lower, se, slipping, r.run});
+    // one value per run, without a standard error of its own: the surrogate's nugget learns their scatter
+    if (std::isfinite(r.curvature)) out.push_back({r.params, r.rpm, observable_curvature, r.curvature, 0.0, slipping, r.run});
+    if (std::isfinite(r.first_avalanche_deg))
+      out.push_back({r.params, r.rpm, observable_first_avalanche, r.first_avalanche_deg, 0.0, slipping, r.run});
   }
   return out;
 }

@@ -62,19 +62,29 @@ json posterior_answer(const CampaignSpec& spec, const std::vector<RunRecord>& ru
   surrogate.fit(values, observables, 11);
 
   const calibration::SequentialProblem problem = sequential_problem(spec);
-  std::vector<calibration::MeasuredValue> meas = problem.measurements;
+  std::vector<calibration::MeasuredValue> meas;
+  // an observable that no run reports (runs stored before grancal kept it) cannot enter
+  for (const calibration::MeasuredValue& m : problem.measurements) {
+    const bool simulated = std::any_of(values.begin(), values.end(), [&](const auto& v) { return v.observable == m.observable; });
+    if (simulated) meas.push_back(m);
+    else
+      notes.push_back(fmt::format("condition {} rpm: no run of this campaign reports the {} (runs stored before grancal "
+                                  "kept it): that measurement is left out of the posterior",
+                                  m.condition, observable_names()[static_cast<std::size_t>(m.observable)]));
+  }
   // a measured value beyond every simulated one at its condition
   for (const calibration::MeasuredValue& m : meas) {
     double lo = INFINITY, hi = -INFINITY;
     for (const calibration::SimulatedValue& v : values)
       if (v.observable == m.observable && v.condition == m.condition) lo = std::min(lo, v.value), hi = std::max(hi, v.value);
     const std::string& name = observable_names()[static_cast<std::size_t>(m.observable)];
+    const char* unit = m.observable == observable_curvature ? "" : " deg";
     if (!(lo <= hi))
       notes.push_back(fmt::format("condition {} rpm: no run simulated it; the surrogate extrapolates the {}", m.condition, name));
     else if (m.value < lo - m.uncertainty || m.value > hi + m.uncertainty)
-      notes.push_back(fmt::format("condition {} rpm: the measured {} {} deg lies outside what any simulation reached "
-                                  "({:.2f}-{:.2f} deg); no parameter set in the box may reproduce it", m.condition, name,
-                                  m.value, lo, hi));
+      notes.push_back(fmt::format("condition {} rpm: the measured {} {}{} lies outside what any simulation reached "
+                                  "({:.2f}-{:.2f}{}); no parameter set in the box may reproduce it", m.condition, name,
+                                  m.value, unit, lo, hi, unit));
   }
   calibration::PosteriorOptions po;
   po.names = spec.parameter_names();
@@ -85,10 +95,16 @@ json posterior_answer(const CampaignSpec& spec, const std::vector<RunRecord>& ru
   calibration::IdentifiabilityInput in;
   for (const Parameter& p : spec.parameters) in.labels.push_back(parameter_label(p));
   in.observable_names = observable_names();
+  for (int o = 0; o < static_cast<int>(in.observable_names.size()); ++o) in.observable_units.push_back(o == observable_curvature ? "" : "deg");
   std::set<std::pair<double, int>> measured, candidates;
-  for (const calibration::MeasuredValue& m : meas) measured.insert({m.condition, m.observable});
+  std::set<int> measured_observables;
+  for (const calibration::MeasuredValue& m : meas) measured.insert({m.condition, m.observable}), measured_observables.insert(m.observable);
+  // the curvature (no unit) is suggested only where a condition measured it somewhere: an
+  // unmeasured observable is scored against the angles' uncertainty (identifiability.hpp)
   for (const calibration::SimulatedValue& v : values)
-    if (!measured.count({v.condition, v.observable})) candidates.insert({v.condition, v.observable});
+    if (!measured.count({v.condition, v.observable}) &&
+        (v.observable != observable_curvature || measured_observables.count(observable_curvature)))
+      candidates.insert({v.condition, v.observable});
   for (const auto& [c, o] : candidates) in.candidates.push_back({c, o});
 
   json out;

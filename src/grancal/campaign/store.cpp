@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <sqlite3.h>
 #include <unistd.h>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -32,9 +33,15 @@ CREATE TABLE runs (
   bed_reused INTEGER NOT NULL DEFAULT 0,
   message TEXT,
   grancal_version TEXT NOT NULL,
-  finished_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))
+  finished_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now')),
+  curvature REAL,
+  first_avalanche_deg REAL
 );
 )sql";
+
+// Columns added after the first schema, with their types: a database written before them is
+// given them (NULL for its runs) when it is resumed, and read with NULLs when it is only read.
+constexpr std::pair<const char*, const char*> kLaterColumns[] = {{"curvature", "REAL"}, {"first_avalanche_deg", "REAL"}};
 
 void check(sqlite3* db, int rc, const std::string& what) {
   if (rc != SQLITE_OK && rc != SQLITE_DONE && rc != SQLITE_ROW)
@@ -107,6 +114,8 @@ void set_durable_journal(sqlite3* db) {
   exec(db, "PRAGMA journal_mode=WAL; PRAGMA synchronous=FULL;");
 }
 
+bool has_column(sqlite3* db, const char* column);  // of the runs table (defined below)
+
 // The parameter names of the meta table, checked (defined below with the other checked rows).
 std::vector<std::string> read_parameter_names(sqlite3* db, const std::filesystem::path& file);
 
@@ -157,6 +166,8 @@ Store Store::open_for_resume(const std::filesystem::path& file, const std::strin
   }
   Store store(open_db(file, SQLITE_OPEN_READWRITE), file);
   set_durable_journal(store.db_);
+  for (const auto& [column, type] : kLaterColumns)
+    if (!has_column(store.db_, column)) exec(store.db_, fmt::format("ALTER TABLE runs ADD COLUMN {} {}", column, type));
   return store;
 }
 
@@ -190,6 +201,12 @@ Store& Store::operator=(Store&& other) noexcept {
 Store::~Store() { sqlite3_close(db_); }
 
 namespace {
+
+bool has_column(sqlite3* db, const char* column) {
+  Statement s(db, "SELECT 1 FROM pragma_table_info('runs') WHERE name = ?1");
+  s.bind(1, std::string(column));
+  return s.step();
+}
 
 // The JSON columns of a database someone may have edited or damaged: refused with the row
 // and what was expected, never with the JSON library's text.
@@ -230,8 +247,8 @@ void Store::record(const RunRecord& r) {
   try {
     Statement s(db_, R"sql(INSERT OR REPLACE INTO runs (run, point, condition_rpm, parameters, status,
         angle_mean, angle_std, angle_stderr, angle_upper, angle_lower, angle_samples, regime, steady_from_s,
-        wall_s, simulated_s, particles, lost_particles, bed_reused, message, grancal_version)
-        VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20))sql");
+        wall_s, simulated_s, particles, lost_particles, bed_reused, message, grancal_version, curvature, first_avalanche_deg)
+        VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18, ?19, ?20, ?21, ?22))sql");
     s.bind(1, r.run);
     s.bind(2, r.point);
     s.bind(3, r.rpm);
@@ -252,6 +269,8 @@ void Store::record(const RunRecord& r) {
     s.bind(18, r.bed_reused ? 1 : 0);
     s.bind(19, r.message);
     s.bind(20, r.grancal_version);
+    s.bind(21, r.curvature);
+    s.bind(22, r.first_avalanche_deg);
     s.step();
   } catch (...) {
     exec(db_, "ROLLBACK");
@@ -262,9 +281,12 @@ void Store::record(const RunRecord& r) {
 
 std::vector<RunRecord> Store::runs() const {
   const std::vector<std::string> names = read_parameter_names(db_, file_);
-  Statement s(db_, R"sql(SELECT run, point, condition_rpm, parameters, status, angle_mean, angle_std, angle_stderr,
+  std::string later;  // NULL for the columns of a database written before them
+  for (const auto& [column, type] : kLaterColumns) later += has_column(db_, column) ? fmt::format(", {}", column) : ", NULL";
+  const std::string sql = R"sql(SELECT run, point, condition_rpm, parameters, status, angle_mean, angle_std, angle_stderr,
       angle_upper, angle_lower, angle_samples, regime, steady_from_s, wall_s, simulated_s, particles, lost_particles,
-      bed_reused, message, grancal_version FROM runs ORDER BY run)sql");
+      bed_reused, message, grancal_version)sql" + later + " FROM runs ORDER BY run";
+  Statement s(db_, sql.c_str());
   std::vector<RunRecord> out;
   while (s.step()) {
     RunRecord r;
@@ -283,6 +305,8 @@ std::vector<RunRecord> Store::runs() const {
     r.bed_reused = s.integer(17) != 0;
     r.message = s.text(18);
     r.grancal_version = s.text(19);
+    r.curvature = s.real(20);
+    r.first_avalanche_deg = s.real(21);
     out.push_back(std::move(r));
   }
   return out;

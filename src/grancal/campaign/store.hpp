@@ -4,6 +4,7 @@
 // table `meta` the campaign's name, definition hash and parameter names. Each run is
 // written in its own transaction by the coordinator only, so a campaign killed at any
 // moment keeps every run that finished (WAL journal, synchronous=FULL).
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -26,6 +27,8 @@ struct RunRecord {
   AngleStats angle;
   std::string regime;
   double steady_from_s = 0.0;   // NaN (NULL in the table): the run never became steady
+  double curvature = NAN;       // kappa R of the surface over the angle's window (summary.json features)
+  double first_avalanche_deg = NAN;  // the angle at the first avalanche (NaN: none seen, or not stored)
   double wall_s = 0.0;
   double simulated_s = 0.0;
   long particles = 0;

@@ -98,7 +98,7 @@ TwinResult run_twin(double mu_r, double mu, std::uint64_t seed) {
   r.credibility = post->credibility({mu_r, mu});
   r.interval_mu_r = post->marginal(0).hpd95;
   r.interval_mu = post->marginal(1).hpd95;
-  r.identifiability = identifiability(*post, {{"rolling friction", "sliding friction"}, {"angle"}, {}, "rpm", 200});
+  r.identifiability = identifiability(*post, {{"rolling friction", "sliding friction"}, {"angle"}, {}, "rpm", 200, {"deg"}});
   return r;
 }
 

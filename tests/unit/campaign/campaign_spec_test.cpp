@@ -137,6 +137,32 @@ TEST(CampaignSpec, ReadsUpperAndLowerAnglesOfACondition) {
   EXPECT_NE(error_of(dir.write("b.toml", bad)).find("lower_uncertainty_deg"), std::string::npos);
 }
 
+// The surface's curvature (kappa R) and the first-avalanche angle as further measurements of
+// a drum campaign's condition; a synthetic experiment gives neither and refuses them.
+TEST(CampaignSpec, ReadsCurvatureAndFirstAvalancheAnglesOfADrumCondition) {
+  ScratchDir dir("spec-curvature");
+  std::string text = synthetic_campaign();
+  text.replace(text.find("angle_deg = 33.0"), 16,
+               "angle_deg = 33.0\ncurvature = -0.05\ncurvature_uncertainty = 0.02\nfirst_avalanche_angle_deg = 41.0\n"
+               "first_avalanche_uncertainty_deg = 2.0");
+  std::string drum = text;
+  drum.replace(drum.find("kind = \"synthetic\""), 18, "kind = \"drum\"");
+  drum.erase(drum.find("[experiment.synthetic]"), drum.find("[[parameter]]") - drum.find("[experiment.synthetic]"));
+  drum.replace(drum.find("seed = 3"), 8, "seed = 3\nbase_case = \"case.toml\"");
+  const CampaignSpec s = load_campaign(dir.write("drum.toml", drum));
+  ASSERT_EQ(s.conditions[0].extra.size(), 2u);
+  EXPECT_EQ(s.conditions[0].extra[0].observable, observable_curvature);
+  EXPECT_DOUBLE_EQ(s.conditions[0].extra[0].value_deg, -0.05);
+  EXPECT_DOUBLE_EQ(s.conditions[0].extra[0].uncertainty_deg, 0.02);
+  EXPECT_EQ(s.conditions[0].extra[1].observable, observable_first_avalanche);
+  EXPECT_DOUBLE_EQ(s.conditions[0].extra[1].value_deg, 41.0);
+  EXPECT_EQ(observable_names()[observable_curvature], "curvature");
+  EXPECT_NE(error_of(dir.write("synthetic.toml", text)).find("a synthetic experiment gives no curvature"), std::string::npos);
+  std::string bad = drum;
+  bad.replace(bad.find("curvature_uncertainty = 0.02"), 28, "curvature_uncertainty = 0.0");
+  EXPECT_NE(error_of(dir.write("bad.toml", bad)).find("'curvature' needs 'curvature_uncertainty' (> 0)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace grancal::campaign
 

@@ -57,6 +57,54 @@ TEST(Store, RoundTripsRunsInRunOrder) {
   EXPECT_TRUE(runs[1].bed_reused);
 }
 
+// The curvature and first-avalanche angle of a run are stored; NaN (unknown) reads back as NaN.
+TEST(Store, KeepsTheCurvatureAndTheFirstAvalancheAngle) {
+  ScratchDir dir("store-observables");
+  Store s = Store::create(dir.path() / "c.sqlite", "unit", "abc", {"rolling", "static"});
+  RunRecord r = sample_run(1);
+  r.curvature = -0.043;
+  r.first_avalanche_deg = 52.5;
+  s.record(r);
+  s.record(sample_run(2));  // neither known
+  const std::vector<RunRecord> runs = s.runs();
+  EXPECT_DOUBLE_EQ(runs[0].curvature, -0.043);
+  EXPECT_DOUBLE_EQ(runs[0].first_avalanche_deg, 52.5);
+  EXPECT_TRUE(std::isnan(runs[1].curvature));
+  EXPECT_TRUE(std::isnan(runs[1].first_avalanche_deg));
+}
+
+// A database written before those columns existed is read with NaN for them, and resuming it
+// adds the columns, so that its new runs keep them and its old rows stay as they were.
+TEST(Store, ADatabaseFromBeforeTheCurvatureColumnIsReadAndResumed) {
+  ScratchDir dir("store-older");
+  const auto file = dir.path() / "c.sqlite";
+  {
+    Store s = Store::create(file, "unit", "abc", {"rolling", "static"});
+    s.record(sample_run(1));
+  }
+  {  // drop the later columns: the table as the first schema made it
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    for (const char* sql : {"ALTER TABLE runs DROP COLUMN curvature", "ALTER TABLE runs DROP COLUMN first_avalanche_deg"})
+      ASSERT_EQ(sqlite3_exec(db, sql, nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    sqlite3_close(db);
+  }
+  {
+    const std::vector<RunRecord> old = Store::open_read_only(file).runs();
+    ASSERT_EQ(old.size(), 1u);
+    EXPECT_DOUBLE_EQ(old[0].angle.mean, 41.2);
+    EXPECT_TRUE(std::isnan(old[0].curvature));
+  }
+  Store resumed = Store::open_for_resume(file, "abc");
+  RunRecord r = sample_run(2);
+  r.curvature = 0.01;
+  resumed.record(r);
+  const std::vector<RunRecord> runs = resumed.runs();
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_TRUE(std::isnan(runs[0].curvature));
+  EXPECT_DOUBLE_EQ(runs[1].curvature, 0.01);
+}
+
 // A run that never became steady: its summary.json has "steady_from_s": null. It is a
 // finished run (status ok), stored with a NULL steady_from_s that reads back as NaN.
 TEST(Store, ARunThatNeverBecameSteadyIsRecordedAsOk) {
@@ -81,6 +129,27 @@ TEST(Store, ARunThatNeverBecameSteadyIsRecordedAsOk) {
   EXPECT_TRUE(std::isnan(s.runs()[0].steady_from_s));
   EXPECT_DOUBLE_EQ(s.runs()[0].angle.mean, 25.6);
   EXPECT_DOUBLE_EQ(s.runs()[1].steady_from_s, 0.5);
+}
+
+// A run's curvature comes from summary.json's features, its first-avalanche angle from the
+// top level; null or absent (a synthetic run, an older summary) gives NaN.
+TEST(Store, ARunsCurvatureAndFirstAvalancheComeFromItsSummary) {
+  Job job;
+  job.run = 1;
+  JobOutcome outcome;
+  outcome.ok = true;
+  outcome.summary = nlohmann::json::parse(R"({"angle_deg": {"mean": 45.1, "std": 1, "stderr": 0.3, "upper": 40,
+      "lower": 48, "samples": 40}, "features": {"curvature_normalized": -0.049}, "first_avalanche_angle_deg": 53.1})");
+  const RunRecord r = record_from_outcome(job, outcome);
+  EXPECT_EQ(r.status, "ok") << r.message;
+  EXPECT_DOUBLE_EQ(r.curvature, -0.049);
+  EXPECT_DOUBLE_EQ(r.first_avalanche_deg, 53.1);
+  outcome.summary["features"]["curvature_normalized"] = nullptr;
+  outcome.summary.erase("first_avalanche_angle_deg");
+  const RunRecord none = record_from_outcome(job, outcome);
+  EXPECT_EQ(none.status, "ok") << none.message;
+  EXPECT_TRUE(std::isnan(none.curvature));
+  EXPECT_TRUE(std::isnan(none.first_avalanche_deg));
 }
 
 TEST(Store, ARetriedRunReplacesItsRow) {
