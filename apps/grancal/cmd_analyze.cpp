@@ -296,8 +296,9 @@ void run_analyze(const AnalyzeOptions& o) {
                                         fmt::format("headline {:.2f} {} {:.2f}{}", s.headline.stats.mean, io::plus_minus_sign,
                                                     s.headline.stats.stderr_mean, io::degree_sign));
     // with --front-layer the picture shows the layer measured, as a camera would see it alone
-    const io::Snapshot shown =
-        o.front_layer > 0 ? analysis::front_layer_of(*src.last, analyzer.frame(), o.front_layer) : *src.last;
+    std::optional<io::Snapshot> layer;
+    if (o.front_layer > 0) layer = analysis::front_layer_of(*src.last, analyzer.frame(), o.front_layer);
+    const io::Snapshot& shown = layer ? *layer : *src.last;
     analysis::write_cross_section_png(o.png, shown, analyzer.frame(), o.png_bare ? nullptr : &drawn.angle, img);
   }
   if (!o.series.empty()) analysis::write_flow_series(o.series, analyzer.samples());

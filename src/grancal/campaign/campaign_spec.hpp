@@ -40,7 +40,6 @@ struct Design {
   int stable_sets = 3;
 };
 
-// A further measured observable of a condition (the posterior's likelihood takes it).
 // The observables a run gives and a condition may measure (indices into observable_names()).
 constexpr int observable_angle = 0;            // the mean dynamic angle (deg)
 constexpr int observable_upper_angle = 1;      // the upper and lower angles of the surface (deg):
@@ -48,6 +47,7 @@ constexpr int observable_lower_angle = 2;      //   an S-shaped surface's two en
 constexpr int observable_curvature = 3;        // kappa R over the window (1), summary.json features
 constexpr int observable_first_avalanche = 4;  // the angle at the first avalanche (deg), summary.json
 
+// A further measured observable of a condition (the posterior's likelihood takes it).
 struct ExtraObservable {
   int observable = observable_upper_angle;  // see observable_names()
   double value_deg = 0.0;                   // in the observable's unit (curvature: kappa R, 1)
