@@ -352,6 +352,11 @@ const std::vector<std::string>& observable_names() {
   return names;
 }
 
+const std::vector<std::string>& observable_units() {
+  static const std::vector<std::string> units = {"deg", "deg", "deg", "", "deg"};
+  return units;
+}
+
 std::vector<std::string> CampaignSpec::parameter_names() const {
   std::vector<std::string> out;
   for (const Parameter& p : parameters) out.push_back(p.name);

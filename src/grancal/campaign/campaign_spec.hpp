@@ -76,6 +76,8 @@ struct Condition {
 
 // Names of the observables, by index (observable_angle ... observable_first_avalanche).
 const std::vector<std::string>& observable_names();
+// Units of the observables, by index: "deg" for the angles, "" for the curvature (kappa R).
+const std::vector<std::string>& observable_units();
 
 enum class ExperimentKind { drum, synthetic };
 

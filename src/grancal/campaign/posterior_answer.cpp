@@ -78,7 +78,8 @@ json posterior_answer(const CampaignSpec& spec, const std::vector<RunRecord>& ru
     for (const calibration::SimulatedValue& v : values)
       if (v.observable == m.observable && v.condition == m.condition) lo = std::min(lo, v.value), hi = std::max(hi, v.value);
     const std::string& name = observable_names()[static_cast<std::size_t>(m.observable)];
-    const char* unit = m.observable == observable_curvature ? "" : " deg";
+    const std::string& u = observable_units()[static_cast<std::size_t>(m.observable)];
+    const std::string unit = u.empty() ? u : " " + u;
     if (!(lo <= hi))
       notes.push_back(fmt::format("condition {} rpm: no run simulated it; the surrogate extrapolates the {}", m.condition, name));
     else if (m.value < lo - m.uncertainty || m.value > hi + m.uncertainty)
@@ -95,7 +96,7 @@ json posterior_answer(const CampaignSpec& spec, const std::vector<RunRecord>& ru
   calibration::IdentifiabilityInput in;
   for (const Parameter& p : spec.parameters) in.labels.push_back(parameter_label(p));
   in.observable_names = observable_names();
-  for (int o = 0; o < static_cast<int>(in.observable_names.size()); ++o) in.observable_units.push_back(o == observable_curvature ? "" : "deg");
+  in.observable_units = observable_units();
   std::set<std::pair<double, int>> measured, candidates;
   std::set<int> measured_observables;
   for (const calibration::MeasuredValue& m : meas) measured.insert({m.condition, m.observable}), measured_observables.insert(m.observable);

@@ -141,14 +141,11 @@ TEST(CampaignSpec, ReadsUpperAndLowerAnglesOfACondition) {
 // a drum campaign's condition; a synthetic experiment gives neither and refuses them.
 TEST(CampaignSpec, ReadsCurvatureAndFirstAvalancheAnglesOfADrumCondition) {
   ScratchDir dir("spec-curvature");
+  const std::string measured =
+      "curvature = -0.05\ncurvature_uncertainty = 0.02\nfirst_avalanche_angle_deg = 41.0\nfirst_avalanche_uncertainty_deg = 2.0";
   std::string text = synthetic_campaign();
-  text.replace(text.find("angle_deg = 33.0"), 16,
-               "angle_deg = 33.0\ncurvature = -0.05\ncurvature_uncertainty = 0.02\nfirst_avalanche_angle_deg = 41.0\n"
-               "first_avalanche_uncertainty_deg = 2.0");
-  std::string drum = text;
-  drum.replace(drum.find("kind = \"synthetic\""), 18, "kind = \"drum\"");
-  drum.erase(drum.find("[experiment.synthetic]"), drum.find("[[parameter]]") - drum.find("[experiment.synthetic]"));
-  drum.replace(drum.find("seed = 3"), 8, "seed = 3\nbase_case = \"case.toml\"");
+  text.replace(text.find("angle_deg = 33.0"), 16, "angle_deg = 33.0\n" + measured);
+  const std::string drum = test::drum_campaign(measured);
   const CampaignSpec s = load_campaign(dir.write("drum.toml", drum));
   ASSERT_EQ(s.conditions[0].extra.size(), 2u);
   EXPECT_EQ(s.conditions[0].extra[0].observable, observable_curvature);

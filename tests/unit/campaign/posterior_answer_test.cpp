@@ -15,13 +15,10 @@ using test::ScratchDir;
 // A drum campaign over (rolling, static) whose first condition also measured the surface's
 // curvature (kappa R) and the first-avalanche angle.
 CampaignSpec drum_campaign_with_curvature(const ScratchDir& dir) {
-  std::string text = test::synthetic_campaign("\n[design]\nkind = \"sequential\"\nbudget = 30\n");
-  text.replace(text.find("kind = \"synthetic\""), 18, "kind = \"drum\"");
-  text.erase(text.find("[experiment.synthetic]"), text.find("[[parameter]]") - text.find("[experiment.synthetic]"));
-  text.replace(text.find("seed = 3"), 8, "seed = 3\nbase_case = \"case.toml\"");
-  text.replace(text.find("angle_deg = 33.0"), 16,
-               "angle_deg = 33.0\ncurvature = -0.025\ncurvature_uncertainty = 0.005\nfirst_avalanche_angle_deg = 38.0\n"
-               "first_avalanche_uncertainty_deg = 1.0");
+  const std::string text = test::drum_campaign(
+      "curvature = -0.025\ncurvature_uncertainty = 0.005\nfirst_avalanche_angle_deg = 38.0\n"
+      "first_avalanche_uncertainty_deg = 1.0",
+      "\n[design]\nkind = \"sequential\"\nbudget = 30\n");
   return load_campaign(dir.write("drum.toml", text));
 }
 

@@ -64,4 +64,15 @@ uncertainty_deg = 0.5
 )" + extra;
 }
 
+// The same campaign as a drum experiment (base_case "case.toml", not read when loading),
+// with `condition_extra` added to the first condition's keys.
+inline std::string drum_campaign(const std::string& condition_extra = "", const std::string& extra = "") {
+  std::string text = synthetic_campaign(extra);
+  text.replace(text.find("kind = \"synthetic\""), 18, "kind = \"drum\"");
+  text.erase(text.find("[experiment.synthetic]"), text.find("[[parameter]]") - text.find("[experiment.synthetic]"));
+  text.replace(text.find("seed = 3"), 8, "seed = 3\nbase_case = \"case.toml\"");
+  text.replace(text.find("angle_deg = 33.0"), 16, "angle_deg = 33.0\n" + condition_extra);
+  return text;
+}
+
 }  // namespace grancal::campaign::test
