@@ -47,20 +47,36 @@ void validate(const MeshMotion& m) {
     throw ParameterError("rotation axis", "must be a finite unit vector");
   if (!std::isfinite(m.omega)) throw ParameterError("angular speed", m.omega, "a finite value");
   require_non_negative("rotation ramp time", m.ramp_time);
+  require_non_negative("rotation start time", m.start_time);
+  if (!std::isfinite(m.omega_from) || !std::isfinite(m.start_angle))
+    throw ParameterError("rotation start", "angular speed and angle must be finite");
   if (!isfinite(m.velocity)) throw ParameterError("translation velocity", "components must be finite");
 }
 
+MeshMotion continued(const MeshMotion& m, double t0, double omega, double ramp_time) {
+  MeshMotion next = m;
+  next.omega_from = angular_speed(m, t0);
+  next.start_angle = rotation_angle(m, t0);
+  next.start_time = t0;
+  next.omega = omega;
+  next.ramp_time = ramp_time;
+  validate(next);
+  return next;
+}
+
+// (From rest at t = 0, omega_from, start_time and start_angle are 0, and each expression
+// below reduces to the plain ramp's with the same operations: the same bits.)
 double angular_speed(const MeshMotion& m, double t) {
-  const double s = elapsed(t);
-  if (s < m.ramp_time) return m.omega * s / m.ramp_time;  // only reached when ramp_time > 0
+  const double s = elapsed(t - m.start_time);
+  if (s < m.ramp_time) return m.omega_from + (m.omega - m.omega_from) * s / m.ramp_time;  // only when ramp_time > 0
   return m.omega;
 }
 
 double rotation_angle(const MeshMotion& m, double t) {
-  const double s = elapsed(t);
+  const double s = elapsed(t - m.start_time);
   const double T = m.ramp_time;
-  if (s < T) return 0.5 * m.omega * s * s / T;
-  return m.omega * (s - 0.5 * T);
+  if (s < T) return m.start_angle + m.omega_from * s + 0.5 * (m.omega - m.omega_from) * s * s / T;
+  return m.start_angle + 0.5 * m.omega_from * T + m.omega * (s - 0.5 * T);
 }
 
 Vec3 angular_velocity(const MeshMotion& m, double t) { return m.axis * angular_speed(m, t); }

@@ -1,6 +1,9 @@
 #pragma once
 // Prescribed mesh motions as pure functions of time: static, rotation about an arbitrary
-// axis (with an optional linear ramp-up of the angular speed), linear translation, or both.
+// axis (with an optional linear ramp of the angular speed), linear translation, or both.
+// A rotation ramps linearly from omega_from to omega over ramp_time, starting at start_time
+// at the angle start_angle: from rest at t = 0 by default, or the next stage of a drum's speed
+// ladder (drum/speed_ladder.hpp), which picks up where the stage before it left the wall.
 //
 // A mesh is described in its body frame (the coordinates it was loaded with, i.e. its
 // pose at t = 0). body_to_world(motion, t) maps body coordinates to world coordinates:
@@ -19,7 +22,10 @@ struct MeshMotion {
   Vec3 axis_point{};         // a point on the rotation axis at t = 0 [m]
   Vec3 axis{0.0, 0.0, 1.0};  // unit rotation axis
   double omega = 0.0;        // full angular speed [rad/s], signed, right-hand rule about axis
-  double ramp_time = 0.0;    // [s]; the angular speed rises linearly from 0 to omega over it
+  double ramp_time = 0.0;    // [s]; the angular speed goes linearly from omega_from to omega over it
+  double omega_from = 0.0;   // [rad/s] angular speed up to start_time (the ramp's start)
+  double start_time = 0.0;   // [s] when the ramp starts
+  double start_angle = 0.0;  // [rad] rotation angle at start_time
   Vec3 velocity{};           // translation velocity [m/s]
 };
 
@@ -30,13 +36,19 @@ MeshMotion rotation_rpm(const Vec3& axis_point, const Vec3& axis, double rpm, do
 MeshMotion rotation_period(const Vec3& axis_point, const Vec3& axis, double period, double ramp_time = 0.0);
 MeshMotion translation(const Vec3& velocity);
 
-// Throws ParameterError for non-finite values, a non-unit axis or a negative ramp time.
+// The motion's rotation continued from time t0 on: from the angle and angular speed it has at
+// t0, ramping linearly to omega over ramp_time (axis, axis point and translation kept).
+MeshMotion continued(const MeshMotion& motion, double t0, double omega, double ramp_time);
+
+// Throws ParameterError for non-finite values, a non-unit axis or a negative ramp or start time.
 void validate(const MeshMotion& motion);
 
-// Angular speed at t: omega * min(t / T, 1) for a ramp time T > 0, omega otherwise; 0 for t <= 0.
+// With s = max(t - start_time, 0) and T = ramp_time, w0 = omega_from, w = omega:
+// angular speed at t: w0 + (w - w0) s / T for s < T, w otherwise (t <= start_time: w0 when T > 0).
 double angular_speed(const MeshMotion& motion, double t);
-// Exact integral of angular_speed from 0 to t:
-//   t < T: omega t^2 / (2 T);   t >= T: omega (t - T / 2);   0 for t <= 0.
+// start_angle plus the exact integral of angular_speed from start_time to t:
+//   s < T: w0 s + (w - w0) s^2 / (2 T);   s >= T: w0 T / 2 + w (s - T / 2).
+// From rest at t = 0 (the default) that is w t^2 / (2 T), then w (t - T / 2).
 double rotation_angle(const MeshMotion& motion, double t);
 // Omega(t) = angular_speed(t) * axis.
 Vec3 angular_velocity(const MeshMotion& motion, double t);

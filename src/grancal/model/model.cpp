@@ -1,5 +1,6 @@
 #include "grancal/model/model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 
@@ -23,6 +24,8 @@ Vec3 unit_or_throw(const std::string& what, const Vec3& v) {
 void validate_spin(const std::string& what, const Spin& s) {
   if (!std::isfinite(s.omega)) throw ParameterError(what + " omega", s.omega, "a finite angular speed");
   require_non_negative(what + " ramp_time", s.ramp_time);
+  if (!std::isfinite(s.omega_from)) throw ParameterError(what + " omega_from", s.omega_from, "a finite angular speed");
+  require_non_negative(what + " start_time", s.start_time);
 }
 
 }  // namespace
@@ -93,7 +96,9 @@ Model compile_model(const SceneSpec& spec) {
     m.meshes.push_back(w);
     const mesh::MeshMotion& motion = *w.motion;
     m.meshes.back().max_wall_speed =
-        std::abs(motion.omega) * w.query->max_distance_from_line(motion.axis_point, motion.axis) + norm(motion.velocity);
+        std::max(std::abs(motion.omega), std::abs(motion.omega_from)) *
+            w.query->max_distance_from_line(motion.axis_point, motion.axis) +
+        norm(motion.velocity);
   }
   return m;
 }

@@ -26,8 +26,9 @@ struct MeshWall {
   std::shared_ptr<const mesh::MeshQuery> query;
   std::shared_ptr<const mesh::MeshMotion> motion;
   int type = 0;
-  // Set by compile_model: the largest speed of any point of the mesh, |omega| times the
-  // farthest vertex's distance from the axis plus |v| (the clearance test of sim/forces.cpp).
+  // Set by compile_model: the largest speed of any point of the mesh, max(|omega|,
+  // |omega_from|) times the farthest vertex's distance from the axis plus |v| (the clearance
+  // test of sim/forces.cpp).
   double max_wall_speed = 0.0;
 };
 

@@ -5,12 +5,25 @@
 
 namespace grancal {
 
-// Angular speed about a wall's axis: omega(t) = omega * min(1, t / ramp_time).
+// Angular speed about a wall's axis, ramped linearly from omega_from at start_time to omega
+// over ramp_time: omega(t) = omega_from + (omega - omega_from) min(1, s / ramp_time), with
+// s = max(t - start_time, 0). From rest at t = 0 by default; a later stage of a drum's
+// speed ladder starts from the stage before it (drum/speed_ladder.hpp).
 struct Spin {
-  double omega = 0.0;      // [rad/s], right-handed about the wall's axis
-  double ramp_time = 0.0;  // [s], 0 = full speed at once
-  double omega_at(double t) const { return (ramp_time > 0.0 && t < ramp_time) ? omega * t / ramp_time : omega; }
+  double omega = 0.0;       // [rad/s], right-handed about the wall's axis
+  double ramp_time = 0.0;   // [s], 0 = full speed at once
+  double omega_from = 0.0;  // [rad/s] before and at start_time
+  double start_time = 0.0;  // [s]
+  double omega_at(double t) const {
+    const double s = t > start_time ? t - start_time : 0.0;
+    return (ramp_time > 0.0 && s < ramp_time) ? omega_from + (omega - omega_from) * s / ramp_time : omega;
+  }
 };
+
+// The spin continued from t0 on: from its angular speed at t0, ramped to omega over ramp_time.
+inline Spin continued(const Spin& s, double t0, double omega, double ramp_time) {
+  return {omega, ramp_time, s.omega_at(t0), t0};
+}
 
 // Particles live on the side the unit normal points to. Spins about the normal through point.
 struct PlaneWall {

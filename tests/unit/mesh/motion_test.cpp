@@ -47,6 +47,44 @@ TEST(Motion, AngleIsTheIntegralOfAngularSpeed) {
   EXPECT_NEAR(rotation_angle(m, t_end), integral, 1e-12);
 }
 
+TEST(Motion, ContinuedRotationPicksUpAngleAndSpeedAndRampsToTheNewSpeed) {
+  // a speed ladder's step: 10 rpm from rest over 0.2 s, then at t0 = 1.3 s on to 50 rpm over 0.2 s
+  const MeshMotion first = rotation_rpm({0.0, 0.1, 0.0}, {0, 1, 0}, 10.0, 0.2);
+  const double t0 = 1.3, T = 0.2;
+  const MeshMotion next = continued(first, t0, 2.0 * pi * 50.0 / 60.0, T);
+  EXPECT_EQ(rotation_angle(next, t0), rotation_angle(first, t0));  // no jump of the walls
+  EXPECT_EQ(angular_speed(next, t0), angular_speed(first, t0));
+  for (double t : {0.0, 0.7, t0 - 1e-9}) EXPECT_EQ(angular_speed(next, t), first.omega) << "before the step: the old speed";
+  const double w0 = first.omega, w = next.omega;
+  for (double s : {0.05, 0.1, 0.199, 0.2, 0.5, 3.0}) {
+    // closed form: w0 + (w - w0) min(s / T, 1); angle a0 + w0 s + (w - w0) s^2 / (2T), then a0 + (w0 + w) T / 2 + w (s - T)
+    const double a0 = rotation_angle(first, t0);
+    const double speed = w0 + (w - w0) * std::min(s / T, 1.0);
+    const double angle = s < T ? a0 + w0 * s + 0.5 * (w - w0) * s * s / T : a0 + 0.5 * (w0 + w) * T + w * (s - T);
+    EXPECT_NEAR(angular_speed(next, t0 + s), speed, 1e-13) << "s = " << s;
+    EXPECT_NEAR(rotation_angle(next, t0 + s), angle, 1e-13 * (1.0 + angle)) << "s = " << s;
+  }
+  // and from t0 on the angle is the speed's integral (trapezoid: exact on the linear pieces)
+  double integral = 0.0;
+  const int n = 2500;
+  const double t_end = 1.8, dt = (t_end - t0) / n;  // a node at t0 + T
+  for (int i = 0; i < n; ++i)
+    integral += 0.5 * dt * (angular_speed(next, t0 + i * dt) + angular_speed(next, t0 + (i + 1) * dt));
+  EXPECT_NEAR(rotation_angle(next, t_end) - rotation_angle(next, t0), integral, 1e-11);
+}
+
+TEST(Motion, FromRestTheRampIsTheSameBitsAsBeforeTheLadder) {
+  // omega_from = start_time = start_angle = 0 must leave the plain ramp's arithmetic unchanged
+  // (a single-speed run is bitwise what it was)
+  const MeshMotion m = rotation_rpm({}, {0, 0, 1}, 37.0, 0.3);
+  for (double t : {0.0, 0.013, 0.29, 0.3, 0.31, 2.7}) {
+    const double old_angle = t < 0.3 ? 0.5 * m.omega * t * t / 0.3 : m.omega * (t - 0.5 * 0.3);
+    const double old_speed = t < 0.3 ? m.omega * t / 0.3 : m.omega;
+    EXPECT_EQ(rotation_angle(m, t), old_angle) << t;
+    EXPECT_EQ(angular_speed(m, t), old_speed) << t;
+  }
+}
+
 TEST(Motion, WallVelocityIsOmegaCrossLeverPlusTranslation) {
   MeshMotion m = rotation_rpm({1.0, 2.0, 0.0}, {0, 0, 1}, 60.0);  // omega = 2 pi
   m.velocity = {0.0, 0.0, 0.5};

@@ -153,3 +153,24 @@ TEST(Model, CylinderHasThreeHistorySlots) {
   EXPECT_DOUBLE_EQ(m.cylinders[0].spin.omega_at(0.25), 0.5);
   EXPECT_DOUBLE_EQ(m.cylinders[0].spin.omega_at(3.0), 2.0);
 }
+
+namespace grancal {
+namespace {
+
+TEST(Spin, ContinuedFromAStageRampsFromItsSpeed) {
+  // omega(t) = omega_from + (omega - omega_from) min(1, (t - t0) / T) after t0 (model/walls.hpp)
+  const Spin first{2.0, 0.5};
+  EXPECT_EQ(first.omega_at(0.25), 1.0);
+  EXPECT_EQ(first.omega_at(3.0), 2.0);
+  const Spin next = continued(first, 3.0, 6.0, 0.5);
+  EXPECT_EQ(next.omega_at(3.0), 2.0);
+  EXPECT_EQ(next.omega_at(1.0), 2.0);   // before the step: the speed it stepped from
+  EXPECT_DOUBLE_EQ(next.omega_at(3.125), 3.0);
+  EXPECT_EQ(next.omega_at(3.5), 6.0);
+  EXPECT_EQ(next.omega_at(9.0), 6.0);
+  // a step during the earlier ramp starts from where that ramp had got to
+  EXPECT_DOUBLE_EQ(continued(first, 0.25, 4.0, 1.0).omega_at(0.75), 1.0 + 3.0 * 0.5);
+}
+
+}  // namespace
+}  // namespace grancal
