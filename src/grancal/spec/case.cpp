@@ -110,15 +110,25 @@ double ParticlesSpec::max_radius_m() const {
 
 double RotationSpec::omega_rad_s() const { return 2.0 * pi * speed_rpm / 60.0; }
 
-double RotationSpec::run_time_s() const {
+double RotationSpec::run_time_s() const { return stage_time_s(speed_rpm, 0.0); }
+
+double RotationSpec::stage_time_s(double rpm, double from_rpm) const {
   if (length == RunLength::duration) return duration_s;
-  // Linear ramp to omega over ramp_up_s: theta(t) = omega t^2 / (2 T_r) for t <= T_r, then
-  // theta = omega T_r / 2 + omega (t - T_r). Solve theta = 2 pi N for t.
-  const double omega = omega_rad_s();
+  // Linear ramp from omega_0 to omega over T_r: theta(t) = omega_0 t + (omega - omega_0) t^2 / (2 T_r)
+  // for t <= T_r, then theta = (omega_0 + omega) T_r / 2 + omega (t - T_r). Solve theta = 2 pi N for t.
+  const double omega = 2.0 * pi * rpm / 60.0, omega_0 = 2.0 * pi * from_rpm / 60.0;
   const double theta = 2.0 * pi * revolutions;
-  const double theta_ramp = 0.5 * omega * ramp_up_s;
-  if (theta <= theta_ramp) return std::sqrt(2.0 * ramp_up_s * theta / omega);
-  return ramp_up_s + (theta - theta_ramp) / omega;
+  const double theta_ramp = 0.5 * (omega_0 + omega) * ramp_up_s;
+  if (theta > theta_ramp) return ramp_up_s + (theta - theta_ramp) / omega;
+  if (omega_0 == 0.0) return std::sqrt(2.0 * ramp_up_s * theta / omega);
+  const double a = 0.5 * (omega - omega_0) / ramp_up_s;  // a t^2 + omega_0 t - theta = 0
+  return a > 0.0 ? (-omega_0 + std::sqrt(omega_0 * omega_0 + 4.0 * a * theta)) / (2.0 * a) : theta / omega_0;
+}
+
+std::vector<double> RotationSpec::stage_rpm() const {
+  std::vector<double> out{speed_rpm};
+  out.insert(out.end(), step_up_rpm.begin(), step_up_rpm.end());
+  return out;
 }
 
 std::string_view to_string(Axis v) {

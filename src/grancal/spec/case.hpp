@@ -153,17 +153,27 @@ struct FillSpec {
 
 struct RotationSpec {
   double speed_rpm = 0.0;  // about +axis, right-handed
-  double ramp_up_s = 0.0;  // linear ramp from 0 to speed_rpm
-  RunLength length = RunLength::duration;
+  double ramp_up_s = 0.0;  // linear ramp from 0 to speed_rpm (and from each ladder stage to the next)
+  // A speed ladder: once the angle at speed_rpm is measured (steady, and its standard error
+  // at the early-stop target, or the run length reached), the drum ramps up to each of these
+  // in turn over ramp_up_s and the angle is measured again (drum/speed_ladder.hpp).
+  // Ascending, above speed_rpm; empty: one speed.
+  std::vector<double> step_up_rpm;
+  RunLength length = RunLength::duration;  // of each stage of a ladder
   double revolutions = 0.0;
   double duration_s = 0.0;
   bool allow_supercritical = false;  // allow speed above the critical (centrifuging) speed
   Where where;
   Where where_speed;
+  Where where_step_up;
   double omega_rad_s() const;  // 2 pi n / 60
-  // Rotation time needed for the run length (ramp-up included: during the linear ramp the
-  // drum turns omega * ramp / 2).
+  // Rotation time needed for the run length at speed_rpm (ramp-up included: during the linear
+  // ramp the drum turns omega * ramp / 2).
   double run_time_s() const;
+  // The same for a stage at `rpm` ramped from `from_rpm` (the stage cap of a ladder).
+  double stage_time_s(double rpm, double from_rpm) const;
+  // speed_rpm, then step_up_rpm.
+  std::vector<double> stage_rpm() const;
   bool operator==(const RotationSpec&) const = default;
 };
 
@@ -210,6 +220,11 @@ struct EarlyStopSpec {
   bool enabled = false;             // [early_stop] present
   double standard_error_deg = 0.0;  // stop once the angle's standard error is below this
   double min_rotation_s = 0.0;      // ... and at least this much rotation has run
+  // A speed ladder's later stages (rotation.step_up_rpm): at least this long after each step
+  // up; absent: min_rotation_s. The bed is already flowing there, so it settles to the new
+  // speed's angle sooner than from rest.
+  std::optional<double> min_after_step_s;
+  double stage_min_s(std::size_t stage) const { return stage == 0 ? min_rotation_s : min_after_step_s.value_or(min_rotation_s); }
   Where where;
   bool operator==(const EarlyStopSpec&) const = default;
 };

@@ -25,6 +25,17 @@ RotationSpec read_rotation(TableReader& root) {
   r.where_speed = t.where("speed_rpm");
   r.speed_rpm = t.number("speed_rpm", positive);
   r.ramp_up_s = t.number_or("ramp_up_s", 0.0, non_negative);
+  r.where_step_up = t.where("step_up_rpm");
+  if (t.has("step_up_rpm")) {
+    r.step_up_rpm = t.number_list("step_up_rpm", positive);
+    double below = r.speed_rpm;
+    for (double rpm : r.step_up_rpm) {
+      if (!(rpm > below))
+        t.fail("step_up_rpm", fmt::format("the ladder's speeds must rise: {} rpm follows {} rpm (rotation.speed_rpm is "
+                                          "the first stage)", rpm, below));
+      below = rpm;
+    }
+  }
   r.length = static_cast<RunLength>(t.exactly_one_of({"revolutions", "duration_s"}));
   if (r.length == RunLength::revolutions) {
     r.revolutions = t.number("revolutions", positive);
@@ -107,12 +118,13 @@ EarlyStopSpec read_early_stop(TableReader& root) {
   EarlyStopSpec e;
   e.where = t.where();
   if (!t.present()) {
-    t.declare({"standard_error_deg", "min_rotation_s"});  // valid keys for --set
+    t.declare({"standard_error_deg", "min_rotation_s", "min_after_step_s"});  // valid keys for --set
     return e;
   }
   e.enabled = true;
   e.standard_error_deg = t.number("standard_error_deg", positive);
   e.min_rotation_s = t.number_or("min_rotation_s", 0.0, non_negative);
+  e.min_after_step_s = t.optional_number("min_after_step_s", non_negative);
   t.finish();
   return e;
 }
@@ -128,6 +140,12 @@ void check_speed(const CaseSpec& spec) {
                                  "rotation.allow_supercritical = true to run it anyway",
                                  spec.rotation.speed_rpm, rpm_c));
   }
+  for (double rpm : spec.rotation.step_up_rpm)
+    if (rpm > rpm_c && !spec.rotation.allow_supercritical)
+      throw InputError(spec.rotation.where_step_up,
+                       fmt::format("the ladder's {} rpm is above this drum's critical speed {:.4g} rpm (w_c = sqrt(g/R)); set "
+                                   "rotation.allow_supercritical = true to run it anyway",
+                                   rpm, rpm_c));
 }
 
 }  // namespace grancal::spec::detail

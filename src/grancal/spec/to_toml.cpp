@@ -155,6 +155,7 @@ void write_run(Writer& w, const CaseSpec& c) {
   w.table("rotation");
   w.key("speed_rpm", number(c.rotation.speed_rpm));
   w.key("ramp_up_s", number(c.rotation.ramp_up_s));
+  if (!c.rotation.step_up_rpm.empty()) w.key("step_up_rpm", list(c.rotation.step_up_rpm));
   if (c.rotation.length == RunLength::revolutions) {
     w.key("revolutions", number(c.rotation.revolutions));
   } else {
@@ -189,6 +190,7 @@ void write_outputs(Writer& w, const OutputSpec& o, const EarlyStopSpec& e) {
   w.table("early_stop");
   w.key("standard_error_deg", number(e.standard_error_deg));
   w.key("min_rotation_s", number(e.min_rotation_s));
+  if (e.min_after_step_s) w.key("min_after_step_s", number(*e.min_after_step_s));
 }
 
 }  // namespace

@@ -139,6 +139,44 @@ TEST(CaseRunTime, RevolutionsIncludeTheLinearRamp) {
   EXPECT_NEAR(d.rotation.run_time_s(), std::sqrt(0.8), 1e-12);
 }
 
+TEST(CaseRunTime, ALaddersStagesEachRunTheRunLengthFromTheSpeedBefore) {
+  const CaseSpec c = parse_case(replace_line(34, "revolutions = 1\nramp_up_s = 0.5\nstep_up_rpm = [60, 90]"), "case.toml");
+  EXPECT_EQ(c.rotation.stage_rpm(), (std::vector<double>{30.0, 60.0, 90.0}));
+  EXPECT_NEAR(c.rotation.stage_time_s(30.0, 0.0), 2.25, 1e-12);  // stage 0 is the plain run
+  // 30 -> 60 rpm (pi -> 2 pi rad/s) over 0.5 s turns (pi + 2 pi) 0.5 / 2 = 3 pi / 4; the rest
+  // of the revolution at 2 pi rad/s: 0.5 + (2 pi - 3 pi / 4) / (2 pi) = 1.125 s
+  EXPECT_NEAR(c.rotation.stage_time_s(60.0, 30.0), 1.125, 1e-12);
+  // within the ramp: 0.1 rev from 30 to 90 rpm over 0.5 s: pi t + 2 pi t^2 / (2 0.5) = 0.2 pi
+  // -> 2 t^2 + t - 0.2 = 0, t = (-1 + sqrt(2.6)) / 4
+  const CaseSpec d = parse_case(replace_line(34, "revolutions = 0.1\nramp_up_s = 0.5\nstep_up_rpm = [90]"), "case.toml");
+  EXPECT_NEAR(d.rotation.stage_time_s(90.0, 30.0), (-1.0 + std::sqrt(2.6)) / 4.0, 1e-12);
+  // a duration is each stage's duration
+  EXPECT_NEAR(parse_case(insert_after(34, "step_up_rpm = [40]"), "case.toml").rotation.stage_time_s(40.0, 30.0), 1.5, exact);
+  // round trip through the run folder's case.toml
+  EXPECT_EQ(parse_case(to_toml(c), "again.toml").rotation.step_up_rpm, c.rotation.step_up_rpm);
+}
+
+TEST(CaseEarlyStop, ALaddersLaterStagesWaitMinAfterStepOrElseMinRotation) {
+  const CaseSpec a = parse_case(minimal_case, "case.toml", {"early_stop.standard_error_deg=0.5", "early_stop.min_rotation_s=1"});
+  EXPECT_FALSE(a.early_stop.min_after_step_s.has_value());
+  EXPECT_EQ(a.early_stop.stage_min_s(0), 1.0);
+  EXPECT_EQ(a.early_stop.stage_min_s(2), 1.0);  // absent: each stage as the first
+  const CaseSpec b = parse_case(minimal_case, "case.toml",
+                                {"early_stop.standard_error_deg=0.5", "early_stop.min_rotation_s=1", "early_stop.min_after_step_s=0.3"});
+  EXPECT_EQ(b.early_stop.stage_min_s(0), 1.0);
+  EXPECT_EQ(b.early_stop.stage_min_s(1), 0.3);
+  EXPECT_EQ(b.early_stop.stage_min_s(4), 0.3);
+  EXPECT_THROW(parse_case(minimal_case, "case.toml", {"early_stop.standard_error_deg=0.5", "early_stop.min_after_step_s=-1"}), Error);
+}
+
+TEST(CaseErrors, ALaddersSpeedsMustRiseAndStayBelowTheCriticalSpeed) {
+  expect_error_at(insert_after(34, "step_up_rpm = [40, 40]"), 35, 15, "the ladder's speeds must rise: 40 rpm follows 40 rpm");
+  expect_error_at(insert_after(34, "step_up_rpm = [20]"), 35, 15, "must rise: 20 rpm follows 30 rpm");
+  expect_error_at(insert_after(34, "step_up_rpm = [0]"), 35, 15, "> 0");
+  // n_c = 60/(2 pi) sqrt(9.81 / 0.024) = 193 rpm
+  expect_error_at(insert_after(34, "step_up_rpm = [100, 250]"), 35, 15, "the ladder's 250 rpm is above this drum's critical speed");
+}
+
 TEST(CaseErrors, UnknownKeySuggestsTheClosestKey) {
   expect_error_at(insert_after(3, "inner_diamter_m = 0.05"), 4, 1,
                   "unknown key 'drum.inner_diamter_m' (did you mean 'drum.inner_diameter_m'?)");

@@ -49,7 +49,7 @@ TEST(CaseToToml, EveryVariantRoundTrips) {
   expect_round_trip(parse_case(replace_line(4, meshes), "/cases/a.toml"));
   expect_round_trip(parse_case(minimal_case, "case.toml",
                                {"fill.fill_fraction=0.1", "timestep.dt_s=3e-7", "early_stop.standard_error_deg=0.1",
-                                "early_stop.min_rotation_s=1", "case.description=\"tab\there\"", "rotation.ramp_up_s=0.25",
+                                "early_stop.min_rotation_s=1", "early_stop.min_after_step_s=0.25", "case.description=\"tab\there\"", "rotation.ramp_up_s=0.25",
                                 "materials.limit_force=true", "materials.wall_rolling_relative=true"}));
   const std::string by_mass = replace_line(30, "mass_kg = 0.0125");
   expect_round_trip(parse_case(by_mass, "case.toml", {"rotation.duration_s=0.3"}));
