@@ -146,6 +146,22 @@ void print_summary(const std::filesystem::path& path) {
   } else if (!j.contains("settled_bed")) {
     std::printf("  no angle measured (output.angle_interval_s = 0, or no snapshot showed a bed)\n");
   }
+  if (j.contains("stages") && j["stages"].is_array()) {
+    std::printf("  speed ladder (the lines above: its last stage):\n");
+    for (const auto& st : j["stages"]) {
+      auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
+      const bool measured = st.contains("angle_deg") && st["angle_deg"].is_object();
+      std::printf("%s", fmt::format("    {:>6.4g} rpm  {:.4g} to {:.4g} s  {}  {}\n", number(st["rpm"]), number(st["start_s"]),
+                                    number(st["end_s"]),
+                                    measured ? fmt::format("{:.2f} +- {:.2f} deg ({}, {})", number(st["angle_deg"]["mean"]),
+                                                           number(st["angle_deg"]["stderr"]),
+                                                           st.value("steady", false) ? "steady" : "NOT steady",
+                                                           st.value("regime", std::string("?")))
+                                             : std::string("no angle measured"),
+                                    st.value("early_stopped", false) ? "ended at the early-stop target"
+                                                                     : "ran its full length").c_str());
+    }
+  }
   if (j.contains("settled_bed")) std::printf("  settled bed: %s\n", j["settled_bed"].get<std::string>().c_str());
 }
 

@@ -8,6 +8,7 @@
 #include "grancal/analysis/angle_plot.hpp"
 #include "grancal/analysis/image.hpp"
 #include "grancal/core/atomic_file.hpp"
+#include "grancal/core/error.hpp"
 #include "grancal/core/log.hpp"
 #include "grancal/drum/paraview_script.hpp"
 #include "grancal/mesh/motion.hpp"
@@ -100,15 +101,21 @@ void RunOutputs::write_frame_image(int index, const io::Snapshot& snapshot, cons
                                     image_settings(flow));
 }
 
-void RunOutputs::write_angle_series(const analysis::FlowAnalyzer& flow) const {
-  analysis::write_flow_series(dir_ / "angle.csv", flow.samples());
+void RunOutputs::write_angle_series(std::span<const analysis::FlowSample> samples) const {
+  analysis::write_flow_series(dir_ / "angle.csv", samples);
 }
 
-void RunOutputs::write_final_snapshot(const io::Snapshot& snapshot, const analysis::FlowAnalyzer& flow) const {
+void RunOutputs::set_motions(std::vector<mesh::MeshMotion> motions) {
+  if (motions.size() != meshes_.size()) throw Error("run outputs: one motion per display mesh expected");
+  motions_ = std::move(motions);
+}
+
+void RunOutputs::write_final_snapshot(const io::Snapshot& snapshot, const analysis::FlowAnalyzer& flow,
+                                      std::span<const analysis::FlowSample> series) const {
   write_series();
   write_file_atomically(dir_ / "case.toml", case_toml_);
   if (flow.samples().empty()) return;
-  write_angle_series(flow);
+  write_angle_series(series);
   // snapshot.png: the last snapshot with the headline angle (not the last frame's); its
   // surface line is the last sample's fit, the one that snapshot shows
   const analysis::FlowSummary summary = flow.summary();
@@ -122,7 +129,7 @@ void RunOutputs::write_final_snapshot(const io::Snapshot& snapshot, const analys
   try {
     analysis::write_cross_section_png(dir_ / "snapshot.png", snapshot, flow.frame(), &flow.samples().back().angle, img);
     std::vector<double> t, a;
-    for (const analysis::FlowSample& s : flow.samples()) {
+    for (const analysis::FlowSample& s : series) {
       t.push_back(s.time);
       a.push_back(s.angle.angle_deg);
     }
@@ -140,11 +147,11 @@ std::filesystem::path RunOutputs::write_summary(const nlohmann::json& summary) c
   return path;
 }
 
-double RunOutputs::mean_torque(double from_time) const {
+double RunOutputs::mean_torque(double from_time, double to_time) const {
   double sum = 0.0;
   int n = 0;
   for (const SeriesRow& r : rows_)
-    if (r.time >= from_time) { sum += r.drive_torque; ++n; }
+    if (r.time >= from_time && r.time <= to_time) { sum += r.drive_torque; ++n; }
   return n > 0 ? sum / n : 0.0;
 }
 

@@ -6,6 +6,8 @@
 // paraview.py for ParaView), snapshot.png and frames/ images. Every file is written to a
 // temporary name and renamed, so a crash never leaves a half-written file.
 #include <filesystem>
+#include <limits>
+#include <span>
 #include <nlohmann/json.hpp>
 #include <vector>
 
@@ -32,12 +34,17 @@ class RunOutputs {
   void add_series_row(double t, double ke_t, double ke_r, std::int64_t contacts, double torque, double angle_deg);
   void write_vtk_frame(int index, const io::Snapshot& snapshot);
   void write_frame_image(int index, const io::Snapshot& snapshot, const analysis::FlowAnalyzer& flow) const;
-  void write_angle_series(const analysis::FlowAnalyzer& flow) const;
-  // series.csv, angle.csv, case.toml, snapshot.png and angle.png at the end of a run
-  // (output.images adds frames/ at every VTK frame).
-  void write_final_snapshot(const io::Snapshot& snapshot, const analysis::FlowAnalyzer& flow) const;
+  void write_angle_series(std::span<const analysis::FlowSample> samples) const;
+  // series.csv, angle.csv (`series`: every sample of the run, all stages of a speed ladder),
+  // case.toml, snapshot.png (with `flow`'s headline: the last stage's) and angle.png at the
+  // end of a run (output.images adds frames/ at every VTK frame).
+  void write_final_snapshot(const io::Snapshot& snapshot, const analysis::FlowAnalyzer& flow,
+                            std::span<const analysis::FlowSample> series) const;
   std::filesystem::path write_summary(const nlohmann::json& summary) const;
-  double mean_torque(double from_time) const;  // over the series rows from from_time on
+  // over the series rows from from_time to to_time
+  double mean_torque(double from_time, double to_time = std::numeric_limits<double>::infinity()) const;
+  // The display meshes' motions from now on (a speed ladder's stage, drum/speed_ladder.hpp).
+  void set_motions(std::vector<mesh::MeshMotion> motions);
 
   void save(BinaryWriter& out) const;
   void load(BinaryReader& in);

@@ -2,6 +2,7 @@
 // the experiment around it.
 #include "grancal/drum/run.hpp"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <chrono>
@@ -29,6 +30,7 @@
 #include "grancal/drum/fill.hpp"
 #include "grancal/drum/outputs.hpp"
 #include "grancal/drum/settling.hpp"
+#include "grancal/drum/speed_ladder.hpp"
 #include "grancal/sim/checkpoint.hpp"
 #include "grancal/sim/step.hpp"
 
@@ -94,9 +96,17 @@ struct RunCounters {
   std::int32_t placement = 0;      // Placement::Method of the fill
 };
 
+// One stage of the rotation: the only one, or one speed of a speed ladder (speed_ladder.hpp).
+struct RotationStage {
+  double start_s = 0.0;        // rotation clock
+  double end_s = NAN;          // NaN while it runs
+  std::uint8_t early_stopped = 0;  // 1: ended by the early stop (steady, standard error at the target)
+  std::uint8_t pad[7] = {};        // (checkpoints hold this struct's bytes: no indeterminate padding)
+};
+
 constexpr std::uint32_t checkpoint_magic = 0x47434350;  // "GCCP"
-// 2: FlowSample holds mean_speed; 3: checksum; 4: settle stages, solid fraction
-constexpr std::uint32_t checkpoint_version = 4;
+// 2: FlowSample holds mean_speed; 3: checksum; 4: settle stages, solid fraction; 5: rotation stages
+constexpr std::uint32_t checkpoint_version = 5;
 
 // RunCounters from a checkpoint's bytes, refused unless its enum and flags hold valid values
 // (any other byte in a bool is undefined behaviour).
@@ -142,9 +152,9 @@ analysis::DrumGeometry geometry_of(const DrumSetup& setup) {
   return g;
 }
 
-analysis::FlowSettings flow_settings(const DrumSetup& setup, double stderr_target) {
+analysis::FlowSettings flow_settings(const DrumSetup& setup, double stderr_target, double rpm) {
   analysis::FlowSettings f;
-  f.rpm = setup.spec.rotation.speed_rpm;
+  f.rpm = rpm;
   f.gravity = norm(setup.gravity);
   f.headline.target_stderr_deg = stderr_target;
   return f;
@@ -186,7 +196,8 @@ struct LoadedCheckpoint {
   RunCounters counters;
   State state;
   RunOutputs outputs;
-  std::vector<analysis::FlowSample> samples;
+  std::vector<RotationStage> stages;
+  std::vector<std::vector<analysis::FlowSample>> samples;  // per stage (one before the rotation)
 };
 
 LoadedCheckpoint read_run_checkpoint(std::istream& in, const std::string& name, const DrumSetup& setup,
@@ -196,11 +207,22 @@ LoadedCheckpoint read_run_checkpoint(std::istream& in, const std::string& name, 
   if (r.value<std::uint32_t>() != checkpoint_version) throw Error(name + ": checkpoint of another grancal version");
   if (r.value<std::uint64_t>() != case_hash(setup))
     throw Error(name + ": the checkpoint belongs to a different case (or different --set overrides)");
-  LoadedCheckpoint out{counters_from(r), State{}, RunOutputs(out_dir, setup), {}};
+  LoadedCheckpoint out{counters_from(r), State{}, RunOutputs(out_dir, setup), {}, {}};
   read_state(r, out.state);
   check_state(rotating_model(setup), out.state, name);
   out.outputs.load(r);
-  out.samples = r.vector<analysis::FlowSample>();
+  out.stages = r.vector<RotationStage>();
+  const auto analyzers = r.value<std::uint64_t>();
+  if (out.stages.size() > setup.stage_rpm.size() || analyzers != std::max<std::size_t>(1, out.stages.size()))
+    throw Error(name + ": damaged checkpoint: rotation stages do not fit the case");
+  for (std::size_t k = 0; k < out.stages.size(); ++k) {
+    const RotationStage& st = out.stages[k];
+    const bool last = k + 1 == out.stages.size();
+    if (!std::isfinite(st.start_s) || (k > 0 && !(st.start_s >= out.stages[k - 1].end_s)) || (!last && !std::isfinite(st.end_s)) ||
+        st.early_stopped > 1)
+      throw Error(name + ": damaged checkpoint: rotation stage " + std::to_string(k) + " out of order");
+  }
+  for (std::uint64_t k = 0; k < analyzers; ++k) out.samples.push_back(r.vector<analysis::FlowSample>());
   r.check_checksum();  // nothing of the checkpoint is used before the whole file checks out
   return out;
 }
@@ -210,8 +232,9 @@ class DrumRun {
   DrumRun(const DrumSetup& setup, const RunOptions& opt)
       : setup_(setup), opt_(opt), outputs_(opt.out_dir, setup), progress_(opt.progress),
         stderr_target_(opt.early_stop_stderr_deg > 0.0 ? opt.early_stop_stderr_deg
-                                                       : (setup.spec.early_stop.enabled ? setup.spec.early_stop.standard_error_deg : 0.0)),
-        flow_(geometry_of(setup), flow_settings(setup, stderr_target_)) {}
+                                                       : (setup.spec.early_stop.enabled ? setup.spec.early_stop.standard_error_deg : 0.0)) {
+    flows_.emplace_back(geometry_of(setup), flow_settings(setup, stderr_target_, setup.stage_rpm.front()));
+  }
 
   RunResult run() {
     const auto session_start = Clock::now();
@@ -241,7 +264,7 @@ class DrumRun {
     if (const auto w = wall_warning()) log::warn("{}", *w);
     result.summary = outputs_.write_summary(summary_json());
     result.particles_left = state_.particles.size();
-    outputs_.write_final_snapshot(snapshot_of(state_), flow_);
+    outputs_.write_final_snapshot(snapshot_of(state_), flow(), all_samples());
     std::filesystem::remove(opt_.out_dir / "checkpoint.bin");
     return result;
   }
@@ -375,6 +398,7 @@ class DrumRun {
     state_.time = 0.0;  // the rotation clock: the drum's motion starts at t = 0
     state_.forces_valid = false;
     c_.next_series = c_.next_angle = c_.next_vtk = 0.0;
+    stages_ = {RotationStage{}};
   }
 
   RunResult finish_settle_only(Clock::time_point session_start) {
@@ -390,15 +414,51 @@ class DrumRun {
     return r;
   }
 
+  // The rotation, one stage per speed (one stage without a ladder): each runs until its angle
+  // is steady and measured to the early-stop target (not before its ramp and min_rotation_s,
+  // after a step min_after_step_s), or its cap; then the next stage ramps up from it.
   void rotate() {
-    const Model model = rotating_model(setup_);
-    const double t_end = setup_.rotation_time;
-    const double min_rotation = std::max(setup_.spec.early_stop.min_rotation_s, setup_.ramp_time);
     const OutputSpec& o = setup_.spec.output;
-    advance(model, "rotate", t_end,
-            [&] { return state_.time >= t_end - 0.5 * model.dt || c_.early_stopped; },
-            [&] { observe_rotation(o, min_rotation, model.dt); });
+    const std::size_t stages = setup_.stage_rpm.size();
+    while (true) {
+      const std::size_t k = stages_.size() - 1;
+      const std::vector<double> starts = stage_starts();
+      const Model model = rotating_model(setup_, starts);
+      if (stages > 1) outputs_.set_motions(stage_display_motions(setup_, starts));
+      const double t0 = stages_[k].start_s;
+      const double t_end = t0 + setup_.stage_cap_s[k];
+      const double min_rotation = t0 + std::max(setup_.spec.early_stop.stage_min_s(k), setup_.ramp_time);
+      const std::string phase = stages > 1 ? fmt::format("rotate {} rpm", setup_.stage_rpm[k]) : std::string("rotate");
+      if (stages > 1)
+        log::info("speed ladder: stage {} of {} at {} rpm from t = {:.4g} s (at most {:.4g} s)", k + 1, stages,
+                  setup_.stage_rpm[k], t0, setup_.stage_cap_s[k]);
+      advance(model, phase.c_str(), t_end,
+              [&] { return state_.time >= t_end - 0.5 * model.dt || stages_[k].early_stopped; },
+              [&] { observe_rotation(o, min_rotation, model.dt); });
+      stages_[k].end_s = state_.time;
+      if (k + 1 == stages) break;
+      // the walls' motion is continuous at the step (speed_ladder.hpp): the forces of the
+      // last step hold for the next stage's first
+      stages_.push_back({state_.time, NAN, 0, {}});
+      flows_.emplace_back(geometry_of(setup_), flow_settings(setup_, stderr_target_, setup_.stage_rpm[k + 1]));
+    }
+    c_.early_stopped = std::all_of(stages_.begin(), stages_.end(), [](const RotationStage& st) { return st.early_stopped != 0; });
     c_.phase = Phase::done;
+  }
+
+  std::vector<double> stage_starts() const {
+    std::vector<double> t;
+    for (const RotationStage& st : stages_) t.push_back(st.start_s);
+    return t;
+  }
+
+  analysis::FlowAnalyzer& flow() { return flows_.back(); }
+  const analysis::FlowAnalyzer& flow() const { return flows_.back(); }
+
+  std::vector<analysis::FlowSample> all_samples() const {
+    std::vector<analysis::FlowSample> all;
+    for (const analysis::FlowAnalyzer& f : flows_) all.insert(all.end(), f.samples().begin(), f.samples().end());
+    return all;
   }
 
   using OutputSpec = spec::OutputSpec;
@@ -408,16 +468,16 @@ class DrumRun {
     if (o.angle_interval_s > 0.0 && t >= c_.next_angle) {
       c_.next_angle += o.angle_interval_s;
       try {
-        const analysis::FlowSample& sample = flow_.add(snapshot_of(state_));
+        const analysis::FlowSample& sample = flow().add(snapshot_of(state_));
         c_.last_angle = sample.angle.angle_deg;
-        if (flow_.samples().size() % 50 == 0) outputs_.write_angle_series(flow_);  // current for a watching user
+        if (flow().samples().size() % 50 == 0) outputs_.write_angle_series(all_samples());  // current for a watching user
       } catch (const Error& e) {
         log::debug("angle not measured at t = {:.4g} s: {}", state_.time, e.what());
       }
-      if (stderr_target_ > 0.0 && state_.time >= min_rotation && flow_.should_stop()) {
-        c_.early_stopped = true;
-        log::info("early stop at t = {:.4g} s: the headline angle is steady and its standard error is below {:.3g} deg",
-                  state_.time, stderr_target_);
+      if (stderr_target_ > 0.0 && state_.time >= min_rotation && flow().should_stop()) {
+        stages_.back().early_stopped = 1;
+        log::info("{} at t = {:.4g} s: the headline angle is steady and its standard error is below {:.3g} deg",
+                  stages_.size() < setup_.stage_rpm.size() ? "step up" : "early stop", state_.time, stderr_target_);
       }
     }
     if (o.series_interval_s > 0.0 && t >= c_.next_series) {
@@ -429,7 +489,7 @@ class DrumRun {
       c_.next_vtk += o.vtk_interval_s;
       const io::Snapshot snap = snapshot_of(state_);
       outputs_.write_vtk_frame(c_.vtk_index, snap);
-      if (o.images) outputs_.write_frame_image(c_.vtk_index, snap, flow_);
+      if (o.images) outputs_.write_frame_image(c_.vtk_index, snap, flow());
       ++c_.vtk_index;
     }
   }
@@ -467,26 +527,52 @@ class DrumRun {
 
   // The rotation's warnings about the walls (drum/facet_warning.hpp).
   std::optional<std::string> wall_warning() const {
-    if (flow_.samples().empty()) return std::nullopt;
-    return facet_grip_warning(setup_, flow_.summary().features.snapshot.wall_slip);
+    if (flow().samples().empty()) return std::nullopt;
+    return facet_grip_warning(setup_, flow().summary().features.snapshot.wall_slip);
+  }
+
+  // A stage's speed, window and measurement (summary.json's "stages" of a speed ladder).
+  nlohmann::json stage_json(std::size_t k) const {
+    const RotationStage& st = stages_[k];
+    const double rpm = setup_.stage_rpm[k];
+    nlohmann::json j{{"stage", k + 1}, {"rpm", rpm}, {"start_s", st.start_s}, {"end_s", st.end_s},
+                     {"early_stopped", st.early_stopped != 0}};
+    const analysis::FlowAnalyzer& f = flows_[k];
+    if (f.samples().empty()) {
+      j["angle_deg"] = nullptr;
+      j["regime"] = nullptr;
+      return j;
+    }
+    const analysis::FlowSummary sum = f.summary();
+    j["mean_drive_torque_N_m"] = outputs_.mean_torque(sum.headline.from_s, st.end_s);
+    j.update(analysis::measurement_json(sum, analysis::direction_name(f.frame().horizontal() * sum.high_side)));
+    return j;
   }
 
   nlohmann::json summary_json() const {
     nlohmann::json j = base_summary();
     j["early_stopped"] = c_.early_stopped;
+    if (setup_.stage_rpm.size() > 1) {
+      // a speed ladder: the top-level measurement is the last stage's (the state the run ends in)
+      const double rpm = setup_.stage_rpm[stages_.size() - 1];
+      j["rpm"] = rpm;
+      j["froude"] = setup_.froude * (rpm / setup_.stage_rpm.front()) * (rpm / setup_.stage_rpm.front());
+      j["stages"] = nlohmann::json::array();
+      for (std::size_t k = 0; k < stages_.size(); ++k) j["stages"].push_back(stage_json(k));
+    }
     j["wall_facet_deg"] = std::isfinite(setup_.wall_facet_deg) ? nlohmann::json(setup_.wall_facet_deg) : nlohmann::json(nullptr);
     j["warnings"] = nlohmann::json::array();
     if (const auto w = wall_warning()) j["warnings"].push_back(*w);
-    if (flow_.samples().empty()) {
+    if (flow().samples().empty()) {
       j["mean_drive_torque_N_m"] = outputs_.mean_torque(0.0);
       j["angle_deg"] = nullptr;
       j["regime"] = nullptr;
       return j;
     }
-    const analysis::FlowSummary f = flow_.summary();
+    const analysis::FlowSummary f = flow().summary();
     // over the same window as the angle
     j["mean_drive_torque_N_m"] = outputs_.mean_torque(f.headline.from_s);
-    j.update(analysis::measurement_json(f, analysis::direction_name(flow_.frame().horizontal() * f.high_side)));
+    j.update(analysis::measurement_json(f, analysis::direction_name(flow().frame().horizontal() * f.high_side)));
     return j;
   }
 
@@ -500,8 +586,10 @@ class DrumRun {
       w.value(c_);
       write_state(w, state_);
       outputs_.save(w);
-      static_assert(std::is_trivially_copyable_v<analysis::FlowSample>);
-      w.vector(flow_.samples());
+      static_assert(std::is_trivially_copyable_v<analysis::FlowSample> && std::is_trivially_copyable_v<RotationStage>);
+      w.vector(stages_);
+      w.value<std::uint64_t>(flows_.size());
+      for (const analysis::FlowAnalyzer& f : flows_) w.vector(f.samples());
       w.checksum();
     });
   }
@@ -515,7 +603,12 @@ class DrumRun {
     c_ = loaded.counters;
     state_ = std::move(loaded.state);
     outputs_ = std::move(loaded.outputs);
-    flow_.restore(loaded.samples);
+    stages_ = std::move(loaded.stages);
+    flows_.clear();
+    for (std::size_t k = 0; k < loaded.samples.size(); ++k) {
+      flows_.emplace_back(geometry_of(setup_), flow_settings(setup_, stderr_target_, setup_.stage_rpm[k]));
+      flows_.back().restore(loaded.samples[k]);
+    }
     log::info("resumed from {} at phase {}, t = {:.6g} s", path.string(), static_cast<int>(c_.phase), state_.time);
   }
 
@@ -524,7 +617,8 @@ class DrumRun {
   RunOutputs outputs_;
   ProgressReporter progress_;
   double stderr_target_;
-  analysis::FlowAnalyzer flow_;
+  std::vector<analysis::FlowAnalyzer> flows_;  // per rotation stage; one before the rotation starts
+  std::vector<RotationStage> stages_;          // started so far
   State state_;
   RunCounters c_;
 };

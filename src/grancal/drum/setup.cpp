@@ -13,6 +13,7 @@
 #include "grancal/core/log.hpp"
 #include "grancal/drum/fill.hpp"
 #include "grancal/drum/settling.hpp"
+#include "grancal/drum/speed_ladder.hpp"
 #include "grancal/mesh/drum_mesh.hpp"
 #include "grancal/mesh/facet_kinks.hpp"
 #include "grancal/mesh/mesh_query.hpp"
@@ -278,7 +279,11 @@ DrumSetup make_setup(const spec::CaseSpec& c, const Limits& limits) {
   s.drum_depth = c.drum.depth_m;
   s.omega = c.rotation.omega_rad_s();
   s.ramp_time = c.rotation.ramp_up_s;
-  s.rotation_time = c.rotation.run_time_s();
+  s.stage_rpm = c.rotation.stage_rpm();
+  for (std::size_t k = 0; k < s.stage_rpm.size(); ++k)
+    s.stage_cap_s.push_back(k == 0 ? c.rotation.run_time_s() : c.rotation.stage_time_s(s.stage_rpm[k], s.stage_rpm[k - 1]));
+  s.rotation_time = 0.0;
+  for (double cap : s.stage_cap_s) s.rotation_time += cap;
   const double g_across = norm(s.gravity - s.axis * dot(s.gravity, s.axis));
   s.critical_rpm = 60.0 / (2.0 * pi) * std::sqrt(g_across / s.drum_radius);
   s.froude = s.omega * s.omega * s.drum_radius / g_across;
@@ -315,7 +320,8 @@ DrumSetup make_setup(const spec::CaseSpec& c, const Limits& limits) {
   // impact speed of a fall across the drum plus the wall speed
   Model probe_model = compile_model(s.scene);
   probe_model.dt = 1.0;
-  const double impact = std::sqrt(2.0 * norm(s.gravity) * 2.0 * s.drum_radius) + s.omega * s.drum_radius;
+  const double omega_top = s.stage_rpm.size() > 1 ? s.omega * s.stage_rpm.back() / s.stage_rpm.front() : s.omega;  // fastest stage
+  const double impact = std::sqrt(2.0 * norm(s.gravity) * 2.0 * s.drum_radius) + omega_top * s.drum_radius;
   TimestepReport rep = assess_timestep(probe_model, smallest, impact);
   s.scene.dt = c.timestep.rule == spec::TimestepRule::explicit_dt ? c.timestep.dt_s : c.timestep.rayleigh_fraction * rep.rayleigh_time;
   rep.dt = s.scene.dt;
@@ -347,6 +353,10 @@ Model resting_model(const DrumSetup& s, double softening) {
 }
 
 Model rotating_model(const DrumSetup& s) { return compile_model(s.scene); }
+
+Model rotating_model(const DrumSetup& s, std::span<const double> stage_starts) {
+  return compile_model(stage_scene(s, stage_starts));
+}
 
 double drive_torque(const DrumSetup& s, const std::vector<WallLoad>& loads) {
   double t = 0.0;

@@ -5,6 +5,7 @@
 // timestep, and the checks that refuse a bad case before any simulation work.
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,9 +38,13 @@ struct DrumSetup {
   static constexpr double overfill_factor = 1.3;
   Vec3 center, axis, gravity;
   double drum_radius = 0.0, drum_depth = 0.0;
-  double omega = 0.0;              // [rad/s]
+  double omega = 0.0;              // [rad/s] at rotation.speed_rpm (the first stage)
   double ramp_time = 0.0;
-  double rotation_time = 0.0;      // rotating phase length [s]
+  double rotation_time = 0.0;      // rotating phase length [s]: at most, the stage caps' sum
+  // The speed ladder (drum/speed_ladder.hpp): rotation.speed_rpm then rotation.step_up_rpm,
+  // and each stage's longest rotation (its run length, its ramp included). One entry: one speed.
+  std::vector<double> stage_rpm;
+  std::vector<double> stage_cap_s;
   double critical_rpm = 0.0;       // 60/(2 pi) sqrt(g / R), thesis eq. 31
   double froude = 0.0;             // w^2 R / g
   TimestepReport timestep;
@@ -77,6 +82,8 @@ DrumSetup make_setup(const spec::CaseSpec& spec, const Limits& limits = {});
 // settling's soft stages, drum/run.cpp): the same dt over the Rayleigh time, fewer steps.
 Model resting_model(const DrumSetup& setup, double softening = 1.0);
 Model rotating_model(const DrumSetup& setup);
+// The turning model of a speed-ladder stage (stage_scene of drum/speed_ladder.hpp).
+Model rotating_model(const DrumSetup& setup, std::span<const double> stage_starts);
 
 // Drum torque about its axis from the wall loads of the turning walls: the torque the drive
 // must supply to keep the speed (minus the bed's torque on the walls).

@@ -119,6 +119,54 @@ TEST(DrumRun, ResumeEqualsUninterrupted) {
   EXPECT_EQ(file_text(whole.path() / "vtk/particles_00005.vtp"), file_text(parts.path() / "vtk/particles_00005.vtp"));
 }
 
+TEST(DrumRun, ASpeedLadderMeasuresEachStageAndResumesMidLadderToTheSameResult) {
+  // two stages of 0.15 s each (no early stop: each runs its length), 50 then 100 rpm
+  const DrumSetup s = small_setup({"output.vtk_interval_s=0.05", "rotation.duration_s=0.15", "rotation.step_up_rpm=[100]",
+                                   "rotation.ramp_up_s=0.02"});
+  TempDir whole("ladder-whole"), parts("ladder-parts");
+  run_drum(s, quiet_options(whole.path()));
+  const auto a = read_json(whole.path() / "summary.json");
+  ASSERT_TRUE(a.contains("stages"));
+  const auto& stages = a.at("stages");
+  ASSERT_EQ(stages.size(), 2u);
+  EXPECT_EQ(stages[0].at("rpm").get<double>(), 50.0);
+  EXPECT_EQ(stages[1].at("rpm").get<double>(), 100.0);
+  EXPECT_EQ(stages[0].at("start_s").get<double>(), 0.0);
+  EXPECT_NEAR(stages[0].at("end_s").get<double>(), 0.15, s.timestep.dt);
+  EXPECT_EQ(stages[1].at("start_s"), stages[0].at("end_s"));
+  EXPECT_NEAR(stages[1].at("end_s").get<double>(), 0.30, 2.0 * s.timestep.dt);
+  EXPECT_NEAR(a.at("simulated_s").get<double>(), 0.30, 2.0 * s.timestep.dt);
+  for (const auto& st : stages) {
+    ASSERT_TRUE(st.at("angle_deg").is_object());
+    EXPECT_FALSE(st.at("early_stopped").get<bool>());
+    // each stage's window lies within the stage
+    EXPECT_GE(st.at("window").at("from_s").get<double>(), st.at("start_s").get<double>());
+    EXPECT_LE(st.at("window").at("to_s").get<double>(), st.at("end_s").get<double>() + 1e-9);
+  }
+  // the top level is the last stage's (the state the run ends in)
+  EXPECT_EQ(a.at("rpm").get<double>(), 100.0);
+  EXPECT_EQ(a.at("angle_deg"), stages[1].at("angle_deg"));
+  EXPECT_NEAR(a.at("froude").get<double>(), 4.0 * s.froude, 1e-12);
+  // angle.csv holds both stages' samples: 15 + 15 (+- 1 at the ends) and a header
+  const std::string angles = file_text(whole.path() / "angle.csv");
+  EXPECT_NEAR(static_cast<double>(std::count(angles.begin(), angles.end(), '\n')), 31.0, 2.0);
+
+  RunResult first;
+  {
+    StopWhenFileAppears stopper(parts.path() / "vtk" / "particles_00004.vtp");  // t = 0.2 s: in the second stage
+    first = run_drum(s, quiet_options(parts.path()));
+  }
+  ASSERT_TRUE(first.interrupted) << "the run finished before the stop request: nothing tested";
+  RunOptions again = quiet_options(parts.path());
+  again.resume = true;
+  const RunResult second = run_drum(s, again);
+  ASSERT_FALSE(second.interrupted);
+  const auto b = read_json(second.summary);
+  EXPECT_EQ(a.at("stages"), b.at("stages"));  // every stage's measurement, bit for bit
+  EXPECT_EQ(file_text(whole.path() / "angle.csv"), file_text(parts.path() / "angle.csv"));
+  EXPECT_EQ(file_text(whole.path() / "vtk/particles_00005.vtp"), file_text(parts.path() / "vtk/particles_00005.vtp"));
+}
+
 TEST(DrumRun, ResumeRefusesAnotherCase) {
   const DrumSetup s = small_setup({"output.vtk_interval_s=0.1"});
   TempDir dir("other");

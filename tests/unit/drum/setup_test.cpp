@@ -8,6 +8,7 @@
 #include "grancal/core/constants.hpp"
 #include "grancal/core/error.hpp"
 #include "grancal/drum/setup.hpp"
+#include "grancal/drum/speed_ladder.hpp"
 #include "grancal/mesh/drum_mesh.hpp"
 #include "grancal/mesh/stl.hpp"
 #include "grancal/spec/case.hpp"
@@ -200,6 +201,53 @@ TEST(DrumSetup, MeshDrumBuildsMeshWalls) {
   EXPECT_EQ(s.rotating_walls, std::vector<int>{0});
   EXPECT_NEAR(s.wall_facet_deg, 360.0 / mesh::default_drum_segments(), 1e-4);  // 72 segments: 5 deg (float32 STL)
   EXPECT_TRUE(std::isnan(small_setup().wall_facet_deg));                          // analytic walls
+}
+
+TEST(SpeedLadder, EachStageTurnsTheWallsOnFromTheStageBefore) {
+  const DrumSetup s = small_setup({"rotation.step_up_rpm=[100, 150]", "rotation.ramp_up_s=0.05"});
+  EXPECT_EQ(s.stage_rpm, (std::vector<double>{50.0, 100.0, 150.0}));
+  EXPECT_EQ(s.stage_cap_s, (std::vector<double>{0.3, 0.3, 0.3}));  // duration_s: per stage
+  EXPECT_DOUBLE_EQ(s.rotation_time, 0.9);
+  const double w = 2.0 * pi * 50.0 / 60.0;
+  const std::vector<double> starts{0.0, 0.4, 0.8};
+  const SceneSpec one = stage_scene(s, std::span(starts).first(2));
+  const SceneSpec two = stage_scene(s, starts);
+  const Spin& side0 = s.scene.cylinders[0].spin;
+  const Spin& side1 = one.cylinders[0].spin;
+  const Spin& side2 = two.cylinders[0].spin;
+  EXPECT_DOUBLE_EQ(side0.omega_at(0.4), w);
+  EXPECT_DOUBLE_EQ(side1.omega_at(0.4), w);  // the step starts where stage 0 is
+  EXPECT_DOUBLE_EQ(side1.omega_at(0.425), 1.5 * w);
+  EXPECT_DOUBLE_EQ(side1.omega_at(0.7), 2.0 * w);
+  EXPECT_DOUBLE_EQ(side2.omega_at(0.8), 2.0 * w);
+  EXPECT_DOUBLE_EQ(side2.omega_at(0.9), 3.0 * w);
+  // the back wall faces -axis and turns at -omega about its normal; the front as it does in stage 0
+  EXPECT_DOUBLE_EQ(two.planes[0].spin.omega_at(0.9), -3.0 * w);
+  EXPECT_DOUBLE_EQ(two.planes[1].spin.omega_at(0.9), 3.0 * s.scene.planes[1].spin.omega_at(0.3));
+  EXPECT_THROW(stage_scene(s, std::vector<double>{0.0, 0.4, 0.8, 1.2}), Error);  // three stages only
+  EXPECT_THROW(stage_scene(s, std::vector<double>{0.0, 0.4, 0.3}), Error);
+}
+
+TEST(SpeedLadder, MeshWallsAndTheirDisplayContinueTheirAngleAtEachStep) {
+  testing::TempDir dir("ladder-mesh");
+  mesh::DrumSpec d;
+  d.diameter = 0.024;
+  d.depth = 0.012;
+  mesh::write_stl(dir.path() / "drum.stl", mesh::make_drum(d, false).shell, mesh::StlFormat::binary);
+  const std::string mesh_case =
+      replace_line(6, "depth_m = 0.012\nwalls = \"mesh\"\n[[drum.mesh]]\nfile = \"drum.stl\"\nrotates_with_drum = true");
+  const DrumSetup s = small_setup({"rotation.step_up_rpm=[120]", "rotation.ramp_up_s=0.05"}, mesh_case,
+                                  (dir.path() / "m.toml").string());
+  const std::vector<double> starts{0.0, 0.33};
+  const mesh::MeshMotion& m0 = *s.scene.meshes[0].motion;
+  const mesh::MeshMotion& m1 = *stage_scene(s, starts).meshes[0].motion;
+  EXPECT_EQ(mesh::rotation_angle(m1, 0.33), mesh::rotation_angle(m0, 0.33));
+  EXPECT_NEAR(mesh::angular_speed(m1, 0.5), m0.omega * 120.0 / 50.0, 1e-12);
+  const std::vector<mesh::MeshMotion> shown = stage_display_motions(s, starts);
+  ASSERT_EQ(shown.size(), 1u);
+  EXPECT_EQ(mesh::rotation_angle(shown[0], 0.61), mesh::rotation_angle(m1, 0.61));
+  // the mesh clearance's sweep bound covers the faster stage
+  EXPECT_NEAR(rotating_model(s, starts).meshes[0].max_wall_speed / rotating_model(s).meshes[0].max_wall_speed, 120.0 / 50.0, 1e-12);
 }
 
 // A drum written in millimetres but read as metres (scale 1000) cannot touch the bed.
