@@ -37,9 +37,9 @@ void add_synthetic_run_command(CLI::App& app) {
   sub->add_option("--var", *vars, "name=value");
   sub->add_option("--fail-when", run->fail_when, "Formula; the run fails when it is > 0");
   sub->add_option("--slipping-when", run->slipping_when, "Formula; the run's regime is \"slipping\" when it is > 0");
-  sub->add_option("--rpm", run->rpm, "Drum speed");
+  sub->add_option("--rpm", run->rpm, "Drum speed (repeat for a speed ladder, lowest first)");
   sub->add_option("--noise-deg", run->noise_deg, "Noise of each angle sample");
-  sub->add_option("--seed", run->seed, "Noise seed");
+  sub->add_option("--seed", run->seed, "Noise seed (one per --rpm)");
   sub->add_option("--duration", run->duration_s, "Wall time to take (s)");
   sub->add_flag("--settle-only", run->settle_only, "Write settled_bed.bin only");
   sub->add_option("--from-bed", *bed, "Settled bed to start from (must exist)");

@@ -235,6 +235,7 @@ Experiment read_experiment(const toml::table* t, const std::string& file, const 
   e.early_stop_stderr = r.number("early_stop_stderr_deg");
   e.reuse_beds = r.boolean("reuse_beds", true);
   e.speed_key = r.string("speed_key").value_or(e.speed_key);
+  e.speed_ladder = r.boolean("speed_ladder", false);
   const toml::table* syn = r.subtable("synthetic");
   if (e.kind == ExperimentKind::synthetic) e.synthetic = read_synthetic(syn, file, r.where());
   else if (syn) throw InputError(r.where(*syn), "[experiment.synthetic] is only for experiment.kind = \"synthetic\"");
@@ -242,6 +243,10 @@ Experiment read_experiment(const toml::table* t, const std::string& file, const 
   if (e.threads_per_run < 0) throw InputError(r.where(), "experiment.threads_per_run must be >= 0");
   if (e.early_stop_stderr && !(*e.early_stop_stderr > 0))
     throw InputError(r.where(), "experiment.early_stop_stderr_deg must be > 0");
+  if (e.speed_ladder && e.kind == ExperimentKind::drum && e.speed_key != Experiment{}.speed_key)
+    throw InputError(r.where(), fmt::format("experiment.speed_ladder steps the drum up through {} and {}; it cannot with "
+                                            "speed_key = \"{}\" (leave speed_ladder off)",
+                                            Experiment{}.speed_key, ladder_key, e.speed_key));
   return e;
 }
 
@@ -441,6 +446,8 @@ std::string definition_hash(const CampaignSpec& s) {
                      {"reuse_beds", s.experiment.reuse_beds},
                      {"early_stop", s.experiment.early_stop_stderr.value_or(0.0)},
                      {"speed_key", s.experiment.speed_key}};
+  // (only when on, so that the campaigns stored before the ladder existed resume)
+  if (s.experiment.speed_ladder) j["experiment"]["speed_ladder"] = true;
   if (s.experiment.kind == ExperimentKind::synthetic) {
     const Synthetic& y = s.experiment.synthetic;
     j["synthetic"] = {y.angle_formula, y.noise_deg, y.duration_lo_s, y.duration_hi_s, y.settle_s, y.fail_when, s.seed};

@@ -99,8 +99,15 @@ struct Experiment {
   std::optional<double> early_stop_stderr;  // degrees; passed as --early-stop-stderr
   bool reuse_beds = true;                   // one settled fill per parameter set
   std::string speed_key = "rotation.speed_rpm";  // the case key of the drum speed
+  // One run per parameter set through all its speeds, lowest first (the case's speed ladder,
+  // rotation.step_up_rpm): each speed held until its angle is steady and measured, then
+  // stepped up; one fill and one start-up per set instead of one per speed.
+  bool speed_ladder = false;
   Synthetic synthetic;
 };
+
+// The case key of a speed ladder's later speeds (spec::RotationSpec::step_up_rpm).
+inline constexpr const char* ladder_key = "rotation.step_up_rpm";
 
 struct AnswerSettings {
   double coverage_sigma = 1.0;

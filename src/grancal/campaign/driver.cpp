@@ -14,6 +14,9 @@ CampaignDriver::CampaignDriver(const CampaignSpec& spec, Store& store, std::file
   if (spec_.experiment.reuse_beds)
     log::info("settled beds are reused: one fill per parameter set, shared by its {} speeds (the fill does not depend on "
               "the drum speed)", spec_.conditions.size());
+  if (spec_.experiment.speed_ladder)
+    log::info("speed ladder: one run per parameter set through its speeds, lowest first (each held until its angle is "
+              "steady and measured, then stepped up)");
 }
 
 int CampaignDriver::run_number(int point, std::size_t condition) const {
@@ -100,7 +103,37 @@ void CampaignDriver::schedule(SetState& s) {
     ready_.push_back(make_job(JobKind::settle, s, 0, false));
     return;
   }
+  if (spec_.experiment.speed_ladder) {
+    std::vector<double> rpms;
+    for (std::size_t c : missing) rpms.push_back(spec_.conditions[c].rpm);
+    std::sort(rpms.begin(), rpms.end());
+    rpms.erase(std::unique(rpms.begin(), rpms.end()), rpms.end());
+    if (rpms.size() > 1) {
+      ready_.push_back(make_ladder_job(s, missing, rpms));
+      return;
+    }
+  }
   for (std::size_t c : missing) ready_.push_back(make_job(JobKind::run, s, c, spec_.experiment.reuse_beds));
+}
+
+Job CampaignDriver::make_ladder_job(const SetState& s, const std::vector<std::size_t>& missing,
+                                    const std::vector<double>& rpms) const {
+  Job job;
+  job.kind = JobKind::ladder;
+  job.point = s.set.point;
+  job.params = s.set.values;
+  job.from_bed = spec_.experiment.reuse_beds;
+  job.ladder_rpm = rpms;
+  for (std::size_t c : missing) {
+    job.ladder_runs.push_back(run_number(s.set.point, c));
+    const auto at = std::find(rpms.begin(), rpms.end(), spec_.conditions[c].rpm) - rpms.begin();
+    job.ladder_stage.push_back(static_cast<int>(at));
+    if (at == 0 && job.run == 0) job.run = job.ladder_runs.back();
+  }
+  job.rpm = rpms.front();
+  job.dir = run_dir(out_, job.run);  // the folder of the run at the lowest speed holds the ladder's outputs
+  job.args = job_arguments(spec_, job, out_);
+  return job;
 }
 
 std::optional<Job> CampaignDriver::next_job() {
@@ -132,6 +165,13 @@ void CampaignDriver::finish(const Job& job, const JobOutcome& outcome) {
       if (s.records[c]) continue;
       RunRecord r = record_from_outcome(make_job(JobKind::run, s, c, false), outcome);
       r.message = "fill failed: " + outcome.message;
+      record_run(s, c, std::move(r));
+    }
+    return;
+  }
+  if (job.kind == JobKind::ladder) {
+    for (RunRecord& r : records_from_ladder(job, outcome)) {
+      const auto c = static_cast<std::size_t>(r.run - run_number(job.point, 0));
       record_run(s, c, std::move(r));
     }
     return;

@@ -57,6 +57,8 @@ class CampaignDriver {
   bool pull_set();
   void schedule(SetState& state);
   Job make_job(JobKind kind, const SetState& state, std::size_t condition, bool from_bed) const;
+  // One run through the missing conditions' speeds (rpms: ascending, distinct).
+  Job make_ladder_job(const SetState& state, const std::vector<std::size_t>& missing, const std::vector<double>& rpms) const;
   void record_run(SetState& state, std::size_t condition, RunRecord record);
   void check_evaluated(SetState& state);
   void restore_from_store(bool retry_failed);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <fstream>
 
@@ -11,14 +12,29 @@
 namespace grancal::campaign {
 
 std::string Job::label() const {
-  return kind == JobKind::settle ? fmt::format("fill of set {}", point) : fmt::format("run {}", run);
+  if (kind == JobKind::settle) return fmt::format("fill of set {}", point);
+  if (kind == JobKind::ladder) return fmt::format("speed ladder of set {} (runs {})", point, fmt::join(ladder_runs, ", "));
+  return fmt::format("run {}", run);
 }
 
+namespace {
+const char* kind_name(JobKind k) { return k == JobKind::settle ? "settle" : k == JobKind::ladder ? "ladder" : "run"; }
+JobKind kind_from(const std::string& name) {
+  if (name == "settle") return JobKind::settle;
+  if (name == "ladder") return JobKind::ladder;
+  if (name == "run") return JobKind::run;
+  throw Error("job: unknown kind '" + name + "'");
+}
+}  // namespace
+
 nlohmann::json to_json(const Job& job) {
-  return {{"kind", job.kind == JobKind::settle ? "settle" : "run"},
+  return {{"kind", kind_name(job.kind)},
           {"run", job.run},
           {"point", job.point},
           {"rpm", job.rpm},
+          {"ladder_rpm", job.ladder_rpm},
+          {"ladder_runs", job.ladder_runs},
+          {"ladder_stage", job.ladder_stage},
           {"params", job.params},
           {"from_bed", job.from_bed},
           {"dir", job.dir.string()},
@@ -27,10 +43,13 @@ nlohmann::json to_json(const Job& job) {
 
 Job job_from_json(const nlohmann::json& j) {
   Job job;
-  job.kind = j.at("kind").get<std::string>() == "settle" ? JobKind::settle : JobKind::run;
+  job.kind = kind_from(j.at("kind").get<std::string>());
   job.run = j.at("run").get<int>();
   job.point = j.at("point").get<int>();
   job.rpm = j.at("rpm").get<double>();
+  job.ladder_rpm = j.at("ladder_rpm").get<std::vector<double>>();
+  job.ladder_runs = j.at("ladder_runs").get<std::vector<int>>();
+  job.ladder_stage = j.at("ladder_stage").get<std::vector<int>>();
   job.params = j.at("params").get<std::vector<double>>();
   job.from_bed = j.at("from_bed").get<bool>();
   job.dir = j.at("dir").get<std::string>();
@@ -79,6 +98,11 @@ std::vector<std::string> drum_arguments(const CampaignSpec& spec, const Job& job
     return a;
   }
   a.insert(a.end(), {"--set", spec.experiment.speed_key + "=" + number(job.rpm)});
+  if (job.kind == JobKind::ladder) {
+    std::vector<std::string> up;
+    for (std::size_t k = 1; k < job.ladder_rpm.size(); ++k) up.push_back(number(job.ladder_rpm[k]));
+    a.insert(a.end(), {"--set", fmt::format("{}=[{}]", ladder_key, fmt::join(up, ", "))});
+  }
   if (job.from_bed) a.insert(a.end(), {"--from-bed", bed_file(out, job.point).string()});
   if (spec.experiment.early_stop_stderr) a.insert(a.end(), {"--early-stop-stderr", number(*spec.experiment.early_stop_stderr)});
   return a;
@@ -95,11 +119,23 @@ std::vector<std::string> synthetic_arguments(const CampaignSpec& spec, const Job
     a.insert(a.end(), {"--settle-only", "--duration", number(s.settle_s)});
     return a;
   }
-  const std::uint64_t h = mix(spec.seed * 1000003ull + static_cast<std::uint64_t>(job.run));
-  const double frac = static_cast<double>(h >> 11) * 0x1.0p-53;
-  const double duration = s.duration_lo_s + (s.duration_hi_s - s.duration_lo_s) * frac;
-  a.insert(a.end(), {"--rpm", number(job.rpm), "--noise-deg", number(s.noise_deg), "--seed", std::to_string(h),
-                     "--duration", number(duration)});
+  // a ladder's stages: each with the noise seed of the (first) run it gives, as separate runs have
+  const std::vector<double> rpms = job.kind == JobKind::ladder ? job.ladder_rpm : std::vector<double>{job.rpm};
+  double duration = 0.0;
+  for (std::size_t k = 0; k < rpms.size(); ++k) {
+    int run = job.run;
+    if (job.kind == JobKind::ladder)
+      for (std::size_t i = 0; i < job.ladder_runs.size(); ++i)
+        if (job.ladder_stage[i] == static_cast<int>(k)) {
+          run = job.ladder_runs[i];
+          break;
+        }
+    const std::uint64_t h = mix(spec.seed * 1000003ull + static_cast<std::uint64_t>(run));
+    const double frac = static_cast<double>(h >> 11) * 0x1.0p-53;
+    duration += s.duration_lo_s + (s.duration_hi_s - s.duration_lo_s) * frac;
+    a.insert(a.end(), {"--rpm", number(rpms[k]), "--seed", std::to_string(h)});
+  }
+  a.insert(a.end(), {"--noise-deg", number(s.noise_deg), "--duration", number(duration)});
   if (job.from_bed) a.insert(a.end(), {"--from-bed", bed_file(out, job.point).string()});
   return a;
 }
@@ -164,44 +200,83 @@ JobOutcome finish_job(const Job& job, int exit_status, double wall_s) {
   return o;
 }
 
-RunRecord record_from_outcome(const Job& job, const JobOutcome& o) {
+namespace {
+
+// The measurement of one run (a summary.json, or one stage of a ladder's) into r; `top` gives
+// what the whole child reports (times, particles). Throws for a missing required field.
+void read_measurement(RunRecord& r, const nlohmann::json& s, const nlohmann::json& top) {
+  const nlohmann::json& a = s.at("angle_deg");
+  r.angle = {number_field(a, "mean"), number_field(a, "std"), number_field(a, "stderr"),
+             number_field(a, "upper"), number_field(a, "lower"), static_cast<int>(number_field(a, "samples"))};
+  r.regime = s.value("regime", "");
+  // null when the run's window is not a tested steady state (docs/MEASUREMENT.md: the angle is
+  // then averaged from the first avalanche + 0.1 s, or after the rise)
+  const auto steady = s.find("steady_from_s");
+  r.steady_from_s = steady != s.end() && steady->is_number() ? steady->get<double>() : NAN;
+  // the further observables a condition may measure (campaign_spec.hpp); null or absent: NaN
+  auto optional_number = [](const nlohmann::json& j, const char* key) {
+    const auto it = j.find(key);
+    return it != j.end() && it->is_number() ? it->get<double>() : NAN;
+  };
+  if (const auto f = s.find("features"); f != s.end() && f->is_object()) r.curvature = optional_number(*f, "curvature_normalized");
+  r.first_avalanche_deg = optional_number(s, "first_avalanche_angle_deg");
+  r.simulated_s = top.value("simulated_s", 0.0);
+  r.wall_s = top.value("wall_s", r.wall_s);
+  r.particles = top.value("particles", 0L);
+  r.lost_particles = top.value("lost_particles", 0L);
+  r.status = "ok";
+}
+
+RunRecord failed_record(const Job& job, int run, double rpm, const JobOutcome& o) {
   RunRecord r;
-  r.run = job.run;
+  r.run = run;
   r.point = job.point;
-  r.rpm = job.rpm;
+  r.rpm = rpm;
   r.params = job.params;
   r.bed_reused = job.from_bed;
   r.wall_s = o.wall_s;
   r.grancal_version = GRANCAL_VERSION;
   r.status = "failed";
   r.message = o.message;
+  return r;
+}
+
+}  // namespace
+
+RunRecord record_from_outcome(const Job& job, const JobOutcome& o) {
+  RunRecord r = failed_record(job, job.run, job.rpm, o);
   if (!o.ok) return r;
   try {
-    const nlohmann::json& s = o.summary;
-    const nlohmann::json& a = s.at("angle_deg");
-    r.angle = {number_field(a, "mean"), number_field(a, "std"), number_field(a, "stderr"),
-               number_field(a, "upper"), number_field(a, "lower"), static_cast<int>(number_field(a, "samples"))};
-    r.regime = s.value("regime", "");
-    // null when the run's window is not a tested steady state (docs/MEASUREMENT.md: the angle is
-    // then averaged from the first avalanche + 0.1 s, or after the rise)
-    const auto steady = s.find("steady_from_s");
-    r.steady_from_s = steady != s.end() && steady->is_number() ? steady->get<double>() : NAN;
-    // the further observables a condition may measure (campaign_spec.hpp); null or absent: NaN
-    auto optional_number = [](const nlohmann::json& j, const char* key) {
-      const auto it = j.find(key);
-      return it != j.end() && it->is_number() ? it->get<double>() : NAN;
-    };
-    if (const auto f = s.find("features"); f != s.end() && f->is_object()) r.curvature = optional_number(*f, "curvature_normalized");
-    r.first_avalanche_deg = optional_number(s, "first_avalanche_angle_deg");
-    r.simulated_s = s.value("simulated_s", 0.0);
-    r.wall_s = s.value("wall_s", o.wall_s);
-    r.particles = s.value("particles", 0L);
-    r.lost_particles = s.value("lost_particles", 0L);
-    r.status = "ok";
+    read_measurement(r, o.summary, o.summary);
   } catch (const std::exception& e) {
+    r.status = "failed";
     r.message = std::string("bad summary.json: ") + e.what();
   }
   return r;
+}
+
+std::vector<RunRecord> records_from_ladder(const Job& job, const JobOutcome& o) {
+  std::vector<RunRecord> out;
+  for (std::size_t i = 0; i < job.ladder_runs.size(); ++i) {
+    const auto stage = static_cast<std::size_t>(job.ladder_stage[i]);
+    RunRecord r = failed_record(job, job.ladder_runs[i], job.ladder_rpm.at(stage), o);
+    if (o.ok) {
+      try {
+        const nlohmann::json& st = o.summary.at("stages").at(stage);
+        if (number_field(st, "rpm") != r.rpm) throw Error(fmt::format("stage {} ran at {} rpm, not {}", stage + 1, st["rpm"].dump(), r.rpm));
+        read_measurement(r, st, o.summary);
+        r.message = fmt::format("speed ladder stage {} of {}", stage + 1, job.ladder_rpm.size());
+        // the ladder's wall and simulated time are the whole set's; each run carries its share
+        r.wall_s /= static_cast<double>(job.ladder_runs.size());
+        r.simulated_s = number_field(st, "end_s") - number_field(st, "start_s");
+      } catch (const std::exception& e) {
+        r.status = "failed";
+        r.message = std::string("bad summary.json: ") + e.what();
+      }
+    }
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 }  // namespace grancal::campaign

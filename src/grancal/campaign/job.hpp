@@ -1,7 +1,9 @@
 #pragma once
-// A job is one child process of the grancal binary: either the fill-and-settle of a
-// parameter set (`--settle-only`, its bed shared by that set's speeds) or one drum run at
-// one speed. Jobs are plain data so that the MPI coordinator can send them to workers.
+// A job is one child process of the grancal binary: the fill-and-settle of a parameter set
+// (`--settle-only`, its bed shared by that set's speeds), one drum run at one speed, or, with
+// [experiment] speed_ladder, one run through all of a set's speeds (rotation.step_up_rpm,
+// drum/speed_ladder.hpp) that gives one record per speed. Jobs are plain data so that the MPI
+// coordinator can send them to workers.
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -11,19 +13,22 @@
 
 namespace grancal::campaign {
 
-enum class JobKind { settle, run };
+enum class JobKind { settle, run, ladder };
 
 struct Job {
   JobKind kind = JobKind::run;
-  int run = 0;                        // run number (0 for a settle job)
+  int run = 0;                        // run number (0 for a settle job; a ladder's first run)
   int point = 0;                      // parameter set number
-  double rpm = 0.0;
+  double rpm = 0.0;                   // (a ladder: its first stage's)
+  // a ladder: its stages' speeds (ascending), and the runs it gives with the stage of each
+  std::vector<double> ladder_rpm;
+  std::vector<int> ladder_runs, ladder_stage;
   std::vector<double> params;
   bool from_bed = false;              // starts from the point's settled bed
   std::filesystem::path dir;          // where the child writes (RUNDIR)
   std::vector<std::string> args;      // the child's arguments, without --out and --threads
 
-  std::string label() const;          // "run 17" or "fill of set 4"
+  std::string label() const;          // "run 17", "fill of set 4" or "ladder of set 4 (runs 16-20)"
 };
 
 struct JobOutcome {
@@ -62,5 +67,9 @@ JobOutcome finish_job(const Job& job, int exit_status, double wall_s);
 // are taken from the job). Throws grancal::Error when a required field is missing.
 struct RunRecord;
 RunRecord record_from_outcome(const Job& job, const JobOutcome& outcome);
+// A ladder's records, one per ladder_runs entry, each from its stage in summary.json's
+// "stages" (the top level gives particles, times, version); all failed when the job failed
+// or its summary lacks a stage.
+std::vector<RunRecord> records_from_ladder(const Job& job, const JobOutcome& outcome);
 
 }  // namespace grancal::campaign

@@ -8,6 +8,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace grancal::campaign {
 
@@ -16,9 +17,11 @@ struct SyntheticRun {
   std::map<std::string, double> variables;  // parameter name -> value ("rpm" is added)
   std::string fail_when;                    // formula; the run fails when it is > 0
   std::string slipping_when;                // formula; regime "slipping" when it is > 0, else "rolling"
-  double rpm = 0.0;
+  // the drum speed and the noise seed; several: a speed ladder, one stage each (summary.json's
+  // "stages", the top level the last stage's, as `grancal run` writes them)
+  std::vector<double> rpm;
+  std::vector<std::uint64_t> seed;
   double noise_deg = 0.0;
-  std::uint64_t seed = 1;
   double duration_s = 0.0;
   bool settle_only = false;
   std::optional<std::filesystem::path> from_bed;  // must exist
@@ -26,7 +29,7 @@ struct SyntheticRun {
 };
 
 // Sleeps duration_s, then writes the outputs atomically. Throws grancal::Error when
-// fail_when > 0 or from_bed is missing.
+// fail_when > 0 (at any of the speeds), from_bed is missing, or rpm and seed differ in length.
 void run_synthetic(const SyntheticRun& run);
 
 }  // namespace grancal::campaign

@@ -19,9 +19,23 @@ JobOutcome fake_outcome(const Job& job) {
   o.ok = true;
   o.wall_s = 0.01;
   if (job.kind == JobKind::settle) return o;
-  const double angle = 20 + 15 * job.params[1] + 5 * job.params[0] + 0.1 * job.rpm;
-  o.summary = {{"angle_deg", {{"mean", angle}, {"std", 0.1}, {"stderr", 0.02}, {"upper", angle}, {"lower", angle}, {"samples", 25}}},
-               {"regime", "rolling"}, {"particles", 100}, {"lost_particles", 0}};
+  auto measurement = [&](double rpm) {
+    const double angle = 20 + 15 * job.params[1] + 5 * job.params[0] + 0.1 * rpm;
+    return nlohmann::json{
+        {"angle_deg", {{"mean", angle}, {"std", 0.1}, {"stderr", 0.02}, {"upper", angle}, {"lower", angle}, {"samples", 25}}},
+        {"regime", "rolling"}, {"rpm", rpm}};
+  };
+  o.summary = measurement(job.kind == JobKind::ladder ? job.ladder_rpm.back() : job.rpm);
+  o.summary.update({{"particles", 100}, {"lost_particles", 0}, {"simulated_s", 3.0}});
+  if (job.kind == JobKind::ladder) {
+    o.summary["stages"] = nlohmann::json::array();
+    for (std::size_t k = 0; k < job.ladder_rpm.size(); ++k) {
+      nlohmann::json st = measurement(job.ladder_rpm[k]);
+      const double t0 = static_cast<double>(k);
+      st.update({{"start_s", t0}, {"end_s", t0 + 1.0}});
+      o.summary["stages"].push_back(st);
+    }
+  }
   return o;
 }
 
@@ -49,7 +63,7 @@ DriveLog drive(CampaignDriver& d, std::size_t parallel, int max_runs = -1) {
     running.erase(running.begin());
     if (j.kind == JobKind::settle) ++log.settles;
     d.finish(j, fake_outcome(j));
-    if (j.kind == JobKind::run && ++runs == max_runs) break;
+    if (j.kind != JobKind::settle && ++runs == max_runs) break;
   }
   return log;
 }
@@ -77,6 +91,57 @@ TEST(CampaignDriver, FillsEachSetOnceAndStartsItsSpeedsFromTheBed) {
   EXPECT_EQ(store.runs().size(), 50u);
   EXPECT_EQ(d.progress().done, 50);
   EXPECT_EQ(d.progress().failed, 0);
+}
+
+TEST(CampaignDriver, ASpeedLadderRunsEachSetOnceThroughItsSpeedsAndRecordsEachSpeed) {
+  ScratchDir dir("driver-ladder");
+  std::string text = synthetic_campaign();
+  text.replace(text.find("kind = \"synthetic\""), 18, "kind = \"synthetic\"\nspeed_ladder = true");
+  // conditions out of speed order: the ladder still climbs, and each run keeps its condition's number
+  text.replace(text.find("rpm = 10"), 8, "rpm = 40");
+  const CampaignSpec spec = load_campaign(dir.write("c.toml", text));
+  ASSERT_TRUE(spec.experiment.speed_ladder);
+  Store store = Store::create(dir.path() / "c.sqlite", spec.name, definition_hash(spec), spec.parameter_names());
+  CampaignDriver d(spec, store, dir.path(), false);
+  const DriveLog log = drive(d, 2);
+  EXPECT_TRUE(d.complete());
+  EXPECT_EQ(log.settles, 25);
+  int ladders = 0;
+  for (const Job& j : log.started) {
+    if (j.kind == JobKind::settle) continue;
+    ASSERT_EQ(j.kind, JobKind::ladder);
+    ++ladders;
+    EXPECT_EQ(j.ladder_rpm, (std::vector<double>{20.0, 40.0}));
+    EXPECT_EQ(j.ladder_runs, (std::vector<int>{(j.point - 1) * 2 + 1, (j.point - 1) * 2 + 2}));
+    EXPECT_EQ(j.ladder_stage, (std::vector<int>{1, 0}));  // condition 1 (40 rpm) is the second stage
+    EXPECT_EQ(j.run, (j.point - 1) * 2 + 2);              // the folder: the run at the lowest speed
+    EXPECT_DOUBLE_EQ(j.rpm, 20.0);
+    EXPECT_TRUE(j.from_bed);
+    const Job back = job_from_json(to_json(j));  // what the MPI coordinator sends
+    EXPECT_EQ(back.ladder_rpm, j.ladder_rpm);
+    EXPECT_EQ(back.ladder_runs, j.ladder_runs);
+    EXPECT_EQ(back.ladder_stage, j.ladder_stage);
+    EXPECT_EQ(back.kind, JobKind::ladder);
+  }
+  EXPECT_EQ(ladders, 25);
+  const std::vector<RunRecord> all = store.runs();
+  ASSERT_EQ(all.size(), 50u);
+  for (const RunRecord& r : all) {
+    EXPECT_EQ(r.status, "ok") << r.message;
+    EXPECT_DOUBLE_EQ(r.rpm, r.run % 2 == 1 ? 40.0 : 20.0);
+    EXPECT_DOUBLE_EQ(r.angle.mean, 20 + 15 * r.params[1] + 5 * r.params[0] + 0.1 * r.rpm);  // its own stage's angle
+    EXPECT_DOUBLE_EQ(r.simulated_s, 1.0);
+  }
+  // a ladder whose summary lacks a stage fails both its runs, with the reason
+  Job j = log.started.back();
+  JobOutcome o = fake_outcome(j);
+  o.summary["stages"].erase(1);
+  const std::vector<RunRecord> bad = records_from_ladder(j, o);
+  ASSERT_EQ(bad.size(), 2u);
+  const int broken = bad[0].status == "failed" ? 0 : 1;
+  EXPECT_EQ(bad[static_cast<std::size_t>(broken)].status, "failed");
+  EXPECT_NE(bad[static_cast<std::size_t>(broken)].message.find("bad summary.json"), std::string::npos);
+  EXPECT_EQ(bad[static_cast<std::size_t>(1 - broken)].status, "ok");
 }
 
 TEST(CampaignDriver, ResumeRunsOnlyWhatIsMissing) {
