@@ -55,7 +55,10 @@ class FlowAnalyzer {
   // The headline rule on the samples so far (updated by add and restore).
   const HeadlineAngle& headline() const { return headline_; }
   bool steady() const { return !samples_.empty() && headline_.steady; }
-  bool should_stop() const { return !samples_.empty() && headline_.converged; }
+  // The run's early stop on the samples so far (headline.hpp early_stop_due).
+  bool early_stop_due(bool from_rest) const {
+    return !samples_.empty() && analysis::early_stop_due(headline_, from_rest);
+  }
   FlowSummary summary() const;  // throws grancal::Error before the first sample
   const std::vector<FlowSample>& samples() const { return samples_; }
   const DrumFrame& frame() const { return frame_; }

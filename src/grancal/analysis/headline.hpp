@@ -59,4 +59,14 @@ struct HeadlineAngle {
 HeadlineAngle headline_angle(std::span<const double> times, std::span<const double> angles_deg,
                              const HeadlineSettings& settings = {});
 
+// The run's early stop (drum/run.cpp): the headline converged and, for a drum turning from
+// rest, the rise has ended with the bed's first avalanche (the steady window then starts
+// after its fall: MSER truncation). Before the bed has ever failed a short window near the
+// top of the rise can test steady (the sugar drum at 10 rpm rises to 51 deg in 0.9 s, where
+// 21 samples test steady, and fails after that). A bed that is flowing already (a speed
+// ladder's later stage) needs no avalanche.
+inline bool early_stop_due(const HeadlineAngle& h, bool from_rest) {
+  return h.converged && (!from_rest || std::isfinite(h.first_avalanche_s));
+}
+
 }  // namespace grancal::analysis

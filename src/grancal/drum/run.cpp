@@ -474,7 +474,9 @@ class DrumRun {
       } catch (const Error& e) {
         log::debug("angle not measured at t = {:.4g} s: {}", state_.time, e.what());
       }
-      if (stderr_target_ > 0.0 && state_.time >= min_rotation && flow().should_stop()) {
+      // the first stage turns from rest; a later one starts from a flowing bed
+      const bool from_rest = stages_.size() == 1;
+      if (stderr_target_ > 0.0 && state_.time >= min_rotation && flow().early_stop_due(from_rest)) {
         stages_.back().early_stopped = 1;
         log::info("{} at t = {:.4g} s: the headline angle is steady and its standard error is below {:.3g} deg",
                   stages_.size() < setup_.stage_rpm.size() ? "step up" : "early stop", state_.time, stderr_target_);

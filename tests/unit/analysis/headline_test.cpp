@@ -140,6 +140,47 @@ TEST(Headline, ConvergedNeedsSteadyAndTheTarget) {
   EXPECT_FALSE(headline_angle(s.t, s.x, cfg).converged);
 }
 
+// The sugar drum (examples/sugar-drum.toml) turned from rest at 10 rpm: its line-fit angle
+// every 0.01 s over the first 1.02 s (validation/ladder, 2026-12-20). The bed has risen to
+// 51.3 deg and only begun to fall (2.5 deg from the top): it has not failed yet, but the
+// samples near the top test steady and their standard error is below 0.5 deg. The run
+// stopped there before the early stop waited for the first avalanche.
+const double sugar_10rpm_rise[] = {
+    0.23,  0.16,  0.65,  1.17,  1.69,  2.25,  2.79,  3.33,  3.86,  4.86,  5.42,  6.50,  7.00,  7.49,  7.95,
+    8.40,  8.91,  9.48,  10.10, 10.70, 11.74, 12.26, 12.75, 13.23, 13.72, 14.25, 14.80, 15.38, 15.93, 16.97,
+    17.50, 18.00, 18.49, 19.01, 19.53, 20.08, 20.64, 21.20, 22.82, 23.35, 23.87, 24.40, 24.97, 25.52, 26.56,
+    27.06, 27.58, 28.12, 28.05, 28.58, 29.10, 30.18, 30.76, 31.31, 31.85, 32.39, 32.92, 33.49, 34.62, 35.19,
+    35.74, 36.28, 36.82, 37.36, 38.49, 39.08, 39.69, 40.28, 40.95, 41.64, 42.27, 43.52, 44.13, 44.76, 44.98,
+    45.64, 46.24, 47.42, 48.13, 48.46, 48.91, 49.12, 49.46, 49.70, 49.77, 50.01, 50.09, 50.14, 50.55, 50.68,
+    50.97, 51.08, 51.17, 51.19, 51.28, 51.14, 50.97, 50.36, 49.82, 49.63, 49.83, 49.39, 48.81};
+
+TEST(HeadlineEarlyStop, FromRestNotBeforeTheFirstAvalanche) {
+  HeadlineSettings cfg;
+  cfg.target_stderr_deg = 0.5;
+  Series s;
+  for (double x : sugar_10rpm_rise) s.add(x);
+  const HeadlineAngle top = headline_angle(s.t, s.x, cfg);
+  ASSERT_TRUE(top.converged) << top.note;  // what stopped the run at the top of the rise
+  EXPECT_TRUE(std::isnan(top.first_avalanche_s));
+  EXPECT_FALSE(early_stop_due(top, true));
+  EXPECT_TRUE(early_stop_due(top, false));  // a flowing bed would stop here
+  // the bed fails: down to 45.5 deg in 0.05 s, then flows at 45.5 +- 0.3
+  Random rng(5);
+  for (int i = 1; i <= 5; ++i) s.add(48.81 - 3.31 * i / 5.0);
+  for (int i = 0; i < 60; ++i) s.add(45.5 + rng.normal(0, 0.3));
+  const HeadlineAngle after = headline_angle(s.t, s.x, cfg);
+  ASSERT_TRUE(std::isfinite(after.first_avalanche_s)) << after.note;
+  EXPECT_GT(after.first_avalanche_s, 0.9);
+  ASSERT_TRUE(after.converged) << after.note;
+  EXPECT_TRUE(early_stop_due(after, true)) << after.note;
+  EXPECT_GE(after.from_s, 1.07 - 1e-9);  // the window starts after the fall (it ends at 1.07 s)
+  EXPECT_NEAR(after.stats.mean, 45.5, 0.3);
+  HeadlineAngle unsure = after;
+  unsure.converged = false;
+  EXPECT_FALSE(early_stop_due(unsure, true));
+  EXPECT_FALSE(early_stop_due(unsure, false));
+}
+
 TEST(Headline, RuleNamesAreTheOutputNames) {
   EXPECT_EQ(to_string(WindowRule::steady), "steady");
   EXPECT_EQ(to_string(WindowRule::first_avalanche_plus_settle), "first_avalanche_plus_settle");
