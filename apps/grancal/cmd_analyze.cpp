@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "grancal/analysis/angle.hpp"
 #include "grancal/analysis/flow_analyzer.hpp"
 #include "grancal/analysis/flow_output.hpp"
 #include "grancal/core/constants.hpp"
@@ -257,8 +258,8 @@ void check_numbers(const AnalyzeOptions& o) {
                                                          {"--front-layer", o.front_layer}};
   for (const auto& [name, v] : non_negative)
     if (!std::isfinite(v) || v < 0.0) throw ParameterError(name, v, "a finite value >= 0 (0 or absent: not given)");
-  if (!std::isfinite(o.exclude_wall_fraction) || o.exclude_wall_fraction < 0.0 || o.exclude_wall_fraction >= 0.5)
-    throw ParameterError("--exclude-wall-fraction", o.exclude_wall_fraction, "a fraction in [0, 0.5)");
+  if (!analysis::valid_exclude_wall_fraction(o.exclude_wall_fraction))  // measure_angle's range, before any file is read
+    throw ParameterError("--exclude-wall-fraction", o.exclude_wall_fraction, "a share in [0, 0.45] at each wall");
 }
 
 void run_analyze(const AnalyzeOptions& o) {

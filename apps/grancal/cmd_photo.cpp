@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "grancal/analysis/angle.hpp"
 #include "grancal/core/atomic_file.hpp"
 #include "grancal/core/error.hpp"
 #include "grancal/core/log.hpp"
@@ -47,6 +48,9 @@ photo::PhotoSettings settings_of(const PhotoOptions& o) {
   else if (o.bed == "dark") s.bed.lighting = photo::BedLighting::dark;
   else if (o.bed != "auto") throw ParameterError("--bed", "'" + o.bed + "' is not one of bright, dark, auto");
   s.roll_deg = o.roll;
+  // checked here, not per frame: with a bad value every frame would fail for the same reason
+  if (!analysis::valid_exclude_wall_fraction(o.exclude_wall_fraction))
+    throw ParameterError("--exclude-wall-fraction", o.exclude_wall_fraction, "a share in [0, 0.45] at each wall");
   s.angle.exclude_wall_fraction = o.exclude_wall_fraction;
   return s;
 }

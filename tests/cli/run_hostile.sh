@@ -73,6 +73,10 @@ expect 2 resume-set "--set with --resume" -- "$grancal" run --resume "$work/inte
 expect 2 set-trailing "has text after its value" -- "$grancal" run "$tiny" --out "$work/st" --quiet \
   --set "rotation.speed_rpm=20 # was 50"
 expect 2 analyze-rpm "invalid --rpm = -30" -- "$grancal" analyze "$work/done" --rpm -30
+expect 2 analyze-exclude "invalid --exclude-wall-fraction = 0.47.*\\[0, 0.45\\]" -- "$grancal" analyze "$work/done" \
+  --exclude-wall-fraction 0.47
+expect 2 photo-exclude "invalid --exclude-wall-fraction = 0.47.*\\[0, 0.45\\]" -- "$grancal" photo "$work/no.png" \
+  --exclude-wall-fraction 0.47
 # --- budgets ------------------------------------------------------------------------------
 expect 2 steps "timesteps .*more than the limit.*--force" -- "$grancal" run "$tiny" --out "$work/long" --quiet \
   --set rotation.duration_s=1e5

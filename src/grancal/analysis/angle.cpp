@@ -95,7 +95,7 @@ LineFit fit_line(const SurfaceProfile& p, double u_from, double u_to, std::size_
 }
 
 AngleMeasurement measure_angle(const SurfaceProfile& p, double drum_radius, const AngleSettings& settings) {
-  if (!(settings.exclude_wall_fraction >= 0.0 && settings.exclude_wall_fraction <= 0.45)) {
+  if (!valid_exclude_wall_fraction(settings.exclude_wall_fraction)) {
     throw ParameterError("exclude_wall_fraction", settings.exclude_wall_fraction, "a share in [0, 0.45] at each wall");
   }
   if (p.u.size() < 3) throw Error("surface fit: the surface profile holds fewer than 3 points");

@@ -23,9 +23,15 @@
 
 namespace grancal::analysis {
 
+// At most this share of the chord is left out at each wall (a tenth of it is still fitted).
+inline constexpr double max_exclude_wall_fraction = 0.45;
+
 struct AngleSettings {
-  double exclude_wall_fraction = 0.15;  // share of the chord's length left out at each wall, [0, 0.45]
+  double exclude_wall_fraction = 0.15;  // share of the chord's length left out at each wall, [0, max_exclude_wall_fraction]
 };
+
+// Whether f is a valid AngleSettings::exclude_wall_fraction (finite, in [0, max_exclude_wall_fraction]).
+inline bool valid_exclude_wall_fraction(double f) { return f >= 0.0 && f <= max_exclude_wall_fraction; }
 
 struct LineFit {
   double intercept = 0, slope = 0;  // v = intercept + slope * u
