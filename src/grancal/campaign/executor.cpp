@@ -24,9 +24,14 @@ SlotPlan plan_slots(int cores, int jobs_wanted, int threads_wanted, int jobs_lef
 
 ProgressReporter::ProgressReporter(int parallel, double interval_s) : parallel_(std::max(1, parallel)), interval_s_(interval_s) {}
 
-void ProgressReporter::job_finished(double wall_s) {
+void ProgressReporter::job_finished(const Job& job, double wall_s) {
   wall_sum_ += wall_s;
-  ++jobs_finished_;
+  runs_finished_ += job.runs();
+}
+
+std::optional<double> ProgressReporter::eta_s(int runs_left) const {
+  if (runs_finished_ == 0) return std::nullopt;
+  return wall_sum_ / runs_finished_ * runs_left / parallel_;
 }
 
 namespace {
@@ -38,12 +43,12 @@ std::string duration_text(double s) {
 }
 }  // namespace
 
-void ProgressReporter::report(const Progress& p, int jobs_left, bool force) {
+void ProgressReporter::report(const Progress& p, int runs_left, bool force) {
   const auto now = std::chrono::steady_clock::now();
   if (!force && std::chrono::duration<double>(now - last_).count() < interval_s_) return;
   last_ = now;
-  std::string eta = "unknown";
-  if (jobs_finished_ > 0) eta = duration_text(wall_sum_ / jobs_finished_ * jobs_left / parallel_);
+  const std::optional<double> left = eta_s(runs_left);
+  const std::string eta = left ? duration_text(*left) : "unknown";
   log::info("progress: {}/{} runs done, {} running, {} failed{}; ETA {}", p.done, p.total, p.running, p.failed,
             p.skipped > 0 ? fmt::format(" ({} from earlier sessions)", p.skipped) : "", eta);
 }
@@ -75,7 +80,7 @@ int reap_finished(std::vector<RunningJob>& running, CampaignDriver& driver, Prog
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->start).count();
     driver.finish(it->job, finish_job(it->job, *status, wall));
-    progress.job_finished(wall);
+    progress.job_finished(it->job, wall);
     it = running.erase(it);
     ++finished;
   }

@@ -4,6 +4,7 @@
 // a time and sends back its outcome). Both drive the same CampaignDriver.
 #include <chrono>
 #include <filesystem>
+#include <optional>
 
 #include "grancal/campaign/driver.hpp"
 
@@ -18,18 +19,21 @@ struct SlotPlan {
 };
 SlotPlan plan_slots(int cores, int jobs_wanted, int threads_wanted, int jobs_left);
 
-// Prints overall progress (done, running, failed, ETA), at most every interval.
+// Prints overall progress (done, running, failed, ETA), at most every interval. The ETA is
+// the wall time per run finished in this session (fills included, a speed ladder's runs
+// counted each) times the runs left, over the jobs that run at once.
 class ProgressReporter {
  public:
   explicit ProgressReporter(int parallel, double interval_s = 2.0);
-  void job_finished(double wall_s);
-  void report(const Progress& p, int jobs_left, bool force = false);
+  void job_finished(const Job& job, double wall_s);
+  void report(const Progress& p, int runs_left, bool force = false);
+  std::optional<double> eta_s(int runs_left) const;  // none before the first run finished
 
  private:
   int parallel_;
   double interval_s_;
   double wall_sum_ = 0.0;
-  int jobs_finished_ = 0;
+  int runs_finished_ = 0;
   std::chrono::steady_clock::time_point last_ = {};
 };
 

@@ -17,6 +17,11 @@ std::string Job::label() const {
   return fmt::format("run {}", run);
 }
 
+int Job::runs() const {
+  if (kind == JobKind::settle) return 0;
+  return kind == JobKind::ladder ? static_cast<int>(ladder_runs.size()) : 1;
+}
+
 namespace {
 const char* kind_name(JobKind k) { return k == JobKind::settle ? "settle" : k == JobKind::ladder ? "ladder" : "run"; }
 JobKind kind_from(const std::string& name) {

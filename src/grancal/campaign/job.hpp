@@ -29,6 +29,7 @@ struct Job {
   std::vector<std::string> args;      // the child's arguments, without --out and --threads
 
   std::string label() const;          // "run 17", "fill of set 4" or "ladder of set 4 (runs 16-20)"
+  int runs() const;                   // the runs it gives: 0 (a fill), 1, or a ladder's
 };
 
 struct JobOutcome {

@@ -204,6 +204,23 @@ TEST(CampaignDriver, SurrogateSearchStopsWithinItsBudget) {
   EXPECT_EQ(store.runs().size(), static_cast<std::size_t>(log.settles) * 2);
 }
 
+TEST(ProgressReporter, TheEtaIsTheWallTimePerRunFinishedTimesTheRunsLeft) {
+  ProgressReporter p(2);
+  EXPECT_FALSE(p.eta_s(10).has_value());
+  Job fill, ladder;
+  fill.kind = JobKind::settle;
+  ladder.kind = JobKind::ladder;
+  ladder.ladder_runs = {1, 2, 3, 4, 5};
+  p.job_finished(fill, 40.0);
+  EXPECT_FALSE(p.eta_s(10).has_value());  // a fill gives no run
+  p.job_finished(ladder, 2000.0);         // five runs in one job
+  // (40 + 2000) s / 5 runs = 408 s per run; 10 runs left on 2 slots
+  EXPECT_DOUBLE_EQ(*p.eta_s(10), 408.0 * 10 / 2);
+  Job run;
+  p.job_finished(run, 1020.0);
+  EXPECT_DOUBLE_EQ(*p.eta_s(4), 3060.0 / 6 * 4 / 2);
+}
+
 TEST(PlanSlots, FillsTheCores) {
   EXPECT_EQ(plan_slots(16, 0, 0, 125).runs_at_once, 16);  // more jobs than cores: one thread each
   EXPECT_EQ(plan_slots(16, 0, 0, 125).threads_per_run, 1);
