@@ -57,8 +57,9 @@ print(f"""## Speed ladder against separate runs (sugar drum)
 {bed_wall:.0f} s, fill {bed['fill_fraction']:.3f}, solid fraction {bed['solid_fraction']:.3f}). From it, side by side on
 one thread each: one run per speed from rest, and one speed ladder {' -> '.join(rpm_name(v) for v in ladder)} rpm
 (`rotation.step_up_rpm`; no ramp between the stages). Every run and stage ends at the case's
-early stop (headline angle steady, standard error <= 0.5 deg, not before 1 s of rotation;
-a ladder stage after a step not before `early_stop.min_after_step_s = {mas}` s) or after
+early stop (headline angle steady, standard error <= 0.5 deg, not before 1 s of rotation
+and, from rest, not before the bed's first avalanche; a ladder stage after a step not before
+`early_stop.min_after_step_s = {mas}` s) or after
 {cap} s. Angles: each run's or stage's own headline (docs/MEASUREMENT.md: the steady part
 of its series) +- its standard error; "combined" is sqrt(se_1^2 + se_2^2).
 """)
@@ -80,7 +81,12 @@ for s in speeds:
           f"| {w2['from_s'] - st['start_s']:.2f}-{w2['to_s'] - st['start_s']:.2f} ({w2['rule']}) "
           f"| {how_ended(st, st['end_s'], st['start_s'])} | {d:+.2f} | {z:.2f} |")
 n = len(speeds)
-print(f"\n{agree1} of {n} speeds agree within one combined standard error, {agree2} of {n} within two.\n")
+print(f"\n{agree1} of {n} speeds agree within one combined standard error, {agree2} of {n} within two.")
+if ladder[0] in sep and angle(sep[ladder[0]]) == angle(stages[0]):
+    print(f"At {rpm_name(ladder[0])} rpm the ladder's first stage and the separate run are one simulation (same bed, same "
+          "thread count, both from rest): the same angle to the last bit, a check of the bookkeeping; the ladder "
+          "is tested by the speeds after it.")
+print()
 
 print("The ladder's stages:\n")
 print("| stage | rpm | from (s) | to (s) | length (s) | ended | angle (deg) | regime |")
