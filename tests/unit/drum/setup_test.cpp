@@ -1,6 +1,7 @@
 // Case -> engine set-up: the particle count from the fill target, the drum quantities, the
 // --set overrides, and the bad inputs refused (with file:line) before any simulation work.
 #include <cmath>
+#include <filesystem>
 #include <gtest/gtest.h>
 #include <string>
 
@@ -186,14 +187,18 @@ TEST(DrumSetup, MissingMeshFileRefused) {
   expect_input_error([&] { small_setup({}, mesh_case, name); }, name, 9, "mesh file not found");
 }
 
-TEST(DrumSetup, MeshDrumBuildsMeshWalls) {
-  testing::TempDir dir("mesh");
+// The small case with a turning 72-segment mesh drum of its size, written to dir/drum.stl.
+std::string small_mesh_drum_case(const std::filesystem::path& dir) {
   mesh::DrumSpec d;
   d.diameter = 0.024;
   d.depth = 0.012;
-  mesh::write_stl(dir.path() / "drum.stl", mesh::make_drum(d, false).shell, mesh::StlFormat::binary);
-  const std::string mesh_case =
-      replace_line(6, "depth_m = 0.012\nwalls = \"mesh\"\n[[drum.mesh]]\nfile = \"drum.stl\"\nrotates_with_drum = true");
+  mesh::write_stl(dir / "drum.stl", mesh::make_drum(d, false).shell, mesh::StlFormat::binary);
+  return replace_line(6, "depth_m = 0.012\nwalls = \"mesh\"\n[[drum.mesh]]\nfile = \"drum.stl\"\nrotates_with_drum = true");
+}
+
+TEST(DrumSetup, MeshDrumBuildsMeshWalls) {
+  testing::TempDir dir("mesh");
+  const std::string mesh_case = small_mesh_drum_case(dir.path());
   const DrumSetup s = small_setup({}, mesh_case, (dir.path() / "m.toml").string());
   EXPECT_TRUE(s.scene.planes.empty());
   EXPECT_TRUE(s.scene.cylinders.empty());
@@ -230,12 +235,7 @@ TEST(SpeedLadder, EachStageTurnsTheWallsOnFromTheStageBefore) {
 
 TEST(SpeedLadder, MeshWallsAndTheirDisplayContinueTheirAngleAtEachStep) {
   testing::TempDir dir("ladder-mesh");
-  mesh::DrumSpec d;
-  d.diameter = 0.024;
-  d.depth = 0.012;
-  mesh::write_stl(dir.path() / "drum.stl", mesh::make_drum(d, false).shell, mesh::StlFormat::binary);
-  const std::string mesh_case =
-      replace_line(6, "depth_m = 0.012\nwalls = \"mesh\"\n[[drum.mesh]]\nfile = \"drum.stl\"\nrotates_with_drum = true");
+  const std::string mesh_case = small_mesh_drum_case(dir.path());
   const DrumSetup s = small_setup({"rotation.step_up_rpm=[120]", "rotation.ramp_up_s=0.05"}, mesh_case,
                                   (dir.path() / "m.toml").string());
   const std::vector<double> starts{0.0, 0.33};
