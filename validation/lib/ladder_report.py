@@ -52,7 +52,7 @@ bed = json.load(open(os.path.join(out, "bed", "summary.json")))
 
 print(f"""## Speed ladder against separate runs (sugar drum)
 
-`validation/ladder {args}`, commit {commit}; machine: {machine}; {int(wall) / 60:.1f} min in all.
+`{("validation/ladder " + args).strip()}`, commit {commit}; machine: {machine}; {int(wall) / 60:.1f} min in all.
 `{case}` ({lad['particles']:,} spheres{"; the main job's case: 48 mm x 25 mm drum, mu 0.5, mu_r 1.0, analytic walls" if case.endswith("sugar-drum.toml") else ""}), one bed filled and settled once (`--settle-only`, 1 thread,
 {bed_wall:.0f} s, fill {bed['fill_fraction']:.3f}, solid fraction {bed['solid_fraction']:.3f}). From it, side by side on
 one thread each: one run per speed from rest, and one speed ladder {' -> '.join(rpm_name(v) for v in ladder)} rpm
