@@ -240,7 +240,8 @@ TEST(SpeedLadder, MeshWallsAndTheirDisplayContinueTheirAngleAtEachStep) {
                                   (dir.path() / "m.toml").string());
   const std::vector<double> starts{0.0, 0.33};
   const mesh::MeshMotion& m0 = *s.scene.meshes[0].motion;
-  const mesh::MeshMotion& m1 = *stage_scene(s, starts).meshes[0].motion;
+  const SceneSpec stage1 = stage_scene(s, starts);  // (holds the motion m1 refers to)
+  const mesh::MeshMotion& m1 = *stage1.meshes[0].motion;
   EXPECT_EQ(mesh::rotation_angle(m1, 0.33), mesh::rotation_angle(m0, 0.33));
   EXPECT_NEAR(mesh::angular_speed(m1, 0.5), m0.omega * 120.0 / 50.0, 1e-12);
   const std::vector<mesh::MeshMotion> shown = stage_display_motions(s, starts);
