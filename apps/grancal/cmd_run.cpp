@@ -137,12 +137,18 @@ void print_summary(const std::filesystem::path& path) {
     const std::string state = rule == "insufficient_data" ? "INSUFFICIENT DATA" : j.value("steady", false) ? "steady" : "NOT steady";
     auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
     std::printf("%s", fmt::format("  dynamic angle of repose {:.2f} +- {:.2f} deg (line fit; std {:.2f} deg; {} samples from {:.4g} "
-                                  "to {:.4g} s; {}; window rule {})\n    window: {}\n"
+                                  "to {:.4g} s, {} complete cycle(s) of its swing; {}; window rule {})\n    window: {}\n"
                                   "  upper {:.2f} deg, lower {:.2f} deg (their mean {:.2f} deg); regime {}\n",
                                   number(a["mean"]), number(a["stderr"]), number(a["std"]), a.value("samples", 0),
-                                  number(w["from_s"]), number(w["to_s"]), state, rule, w.value("note", std::string()),
+                                  number(w["from_s"]), number(w["to_s"]), a.value("cycles", 0), state, rule,
+                                  w.value("note", std::string()),
                                   number(a["upper"]), number(a["lower"]), number(a["upper_lower_mean"]),
                                   j.value("regime", std::string("?"))).c_str());
+    if (j.contains("early_stopped"))
+      std::printf("  %s\n", j.value("early_stopped", false)
+                                ? "ended by the early stop: steady, enough cycles, standard error at the target"
+                                : "ran its full length (the cap in rotation.revolutions or duration_s): the early stop's "
+                                  "target was not reached, or there is no [early_stop]");
   } else if (!j.contains("settled_bed")) {
     std::printf("  no angle measured (output.angle_interval_s = 0, or no snapshot showed a bed)\n");
   }

@@ -36,6 +36,7 @@ nlohmann::json measurement_json(const FlowSummary& s, const std::string& high_si
                     {"stderr", h.stats.stderr_mean},
                     {"samples", h.stats.samples},
                     {"block_size", h.stats.block_size},
+                    {"cycles", h.stats.cycles},
                     {"upper", number_or_null(s.upper_deg)},
                     {"lower", number_or_null(s.lower_deg)},
                     {"upper_lower_mean", number_or_null(s.upper_lower_mean_deg)}};
@@ -74,9 +75,9 @@ std::string headline_line(const FlowSummary& s) {
                             : h.steady                             ? "steady"
                                                                    : "NOT steady";
   return fmt::format("dynamic angle of repose {:.2f} +- {:.2f} deg (line fit; std {:.2f} deg; {} samples from {:.4g} to "
-                     "{:.4g} s; {}; window rule {})",
-                     h.stats.mean, h.stats.stderr_mean, h.stats.std, h.stats.samples, h.from_s, h.to_s, state,
-                     to_string(h.rule));
+                     "{:.4g} s, {} complete cycle(s) of its swing; {}; window rule {})",
+                     h.stats.mean, h.stats.stderr_mean, h.stats.std, h.stats.samples, h.from_s, h.to_s, h.stats.cycles,
+                     state, to_string(h.rule));
 }
 
 std::string measurement_text(const FlowSummary& s, const std::string& high_side) {

@@ -108,8 +108,9 @@ HeadlineAngle headline_angle(std::span<const double> t, std::span<const double> 
   }
   h.from_s = t[h.from_index];
   h.to_s = t[n - 1];
-  h.stats = block_average(x.subspan(h.from_index));
-  h.converged = h.steady && cfg.target_stderr_deg > 0 && h.stats.stderr_mean <= cfg.target_stderr_deg;
+  h.stats = window_stats(x.subspan(h.from_index));
+  h.converged = h.steady && cfg.target_stderr_deg > 0 && h.stats.cycles >= cfg.min_cycles &&
+                h.stats.stderr_mean <= cfg.target_stderr_deg;
   return h;
 }
 

@@ -17,8 +17,12 @@
 //  - after_rise: not steady, no avalanche: from the end of the rise.
 // With fewer than min_samples samples in the window the rule is insufficient_data (the
 // statistics are still those of the window, or of every sample when it is empty).
-// The standard error is block_average's (statistics.hpp); converged means steady with a
-// standard error at most target_stderr_deg (target > 0).
+// The standard error is window_stats' (statistics.hpp: the larger of block averaging's and
+// the regenerative cycles'); converged means steady, at least min_cycles complete cycles of
+// the angle's swing in the window, and a standard error at most target_stderr_deg (> 0).
+// Without the cycles a window shorter than one slump of the bed can test steady with a small
+// block-average error: the sugar drum at 30 rpm stopped on 0.6 s at 48.41 +- 0.38 deg where
+// its angle swings by 5-9 deg every 0.3-0.5 s (docs/MEASUREMENT.md).
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -38,6 +42,7 @@ struct HeadlineSettings {
   double settle_window_s = 0.1;          // after the first avalanche's start
   double avalanche_drop_deg = 2.5;       // FeatureSettings::avalanche_drop_deg
   double target_stderr_deg = 0.0;        // > 0: `converged` once steady and stderr <= target
+  std::size_t min_cycles = 4;            // ... and at least this many complete cycles in the window
   double from_s = NAN;                   // finite: the window starts here (from_time rule)
 };
 
@@ -50,7 +55,7 @@ struct HeadlineAngle {
   double first_avalanche_s = NAN;            // start of that first avalanche; NaN without one
   double first_avalanche_deg = NAN;          // the line-fit angle at that time (the peak the bed first fails at)
   bool steady = false;             // the window is a tested steady state
-  bool converged = false;          // steady and stats.stderr_mean <= target_stderr_deg (> 0)
+  bool converged = false;          // steady, stats.cycles >= min_cycles, stats.stderr_mean <= target (> 0)
   std::string note;                // one line: why this window (and why not steady)
 };
 

@@ -47,6 +47,53 @@ SeriesStats block_average(std::span<const double> x, std::size_t min_blocks) {
   return st;
 }
 
+CycleStats cycle_stats(std::span<const double> x, double hysteresis_std) {
+  CycleStats c;
+  if (x.size() < 3) return c;
+  const double mean = mean_of(x), h = hysteresis_std * std::sqrt(variance_of(x, mean));
+  // up-crossings: the first sample above mean + h after the series was last below mean - h
+  std::vector<std::size_t> starts;
+  bool low = false;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (x[i] < mean - h) {
+      low = true;
+    } else if (low && x[i] > mean + h) {
+      starts.push_back(i);
+      low = false;
+    }
+  }
+  if (starts.size() < 2) return c;
+  c.cycles = starts.size() - 1;
+  std::vector<double> y(c.cycles), len(c.cycles);
+  double sum_y = 0, sum_l = 0;
+  for (std::size_t k = 0; k < c.cycles; ++k) {
+    for (std::size_t i = starts[k]; i < starts[k + 1]; ++i) y[k] += x[i];
+    len[k] = static_cast<double>(starts[k + 1] - starts[k]);
+    sum_y += y[k];
+    sum_l += len[k];
+  }
+  const double m = static_cast<double>(c.cycles);
+  c.mean_length = sum_l / m;
+  if (c.cycles < 2) return c;
+  const double r = sum_y / sum_l;
+  double ss = 0;
+  for (std::size_t k = 0; k < c.cycles; ++k) ss += (y[k] - r * len[k]) * (y[k] - r * len[k]);
+  c.stderr_mean = std::sqrt(ss / (m - 1.0)) / (c.mean_length * std::sqrt(m));
+  return c;
+}
+
+SeriesStats window_stats(std::span<const double> x) {
+  SeriesStats st = block_average(x);
+  const CycleStats c = cycle_stats(x);
+  st.cycles = c.cycles;
+  if (c.cycles < 2) {
+    st.stderr_mean = std::max(st.stderr_mean, st.std);
+  } else {
+    st.stderr_mean = std::max(st.stderr_mean, c.stderr_mean);
+  }
+  return st;
+}
+
 std::size_t mser_truncation(std::span<const double> x) {
   const std::size_t n = x.size();
   if (n < 2) return 0;

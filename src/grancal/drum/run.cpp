@@ -157,6 +157,7 @@ analysis::FlowSettings flow_settings(const DrumSetup& setup, double stderr_targe
   f.rpm = rpm;
   f.gravity = norm(setup.gravity);
   f.headline.target_stderr_deg = stderr_target;
+  f.headline.min_cycles = static_cast<std::size_t>(setup.spec.early_stop.min_cycles);
   return f;
 }
 
@@ -478,8 +479,10 @@ class DrumRun {
       const bool from_rest = stages_.size() == 1;
       if (stderr_target_ > 0.0 && state_.time >= min_rotation && flow().early_stop_due(from_rest)) {
         stages_.back().early_stopped = 1;
-        log::info("{} at t = {:.4g} s: the headline angle is steady and its standard error is below {:.3g} deg",
-                  stages_.size() < setup_.stage_rpm.size() ? "step up" : "early stop", state_.time, stderr_target_);
+        log::info("{} at t = {:.4g} s: the headline angle is steady over {} complete cycles of its swing and its "
+                  "standard error is below {:.3g} deg",
+                  stages_.size() < setup_.stage_rpm.size() ? "step up" : "early stop", state_.time,
+                  flow().headline().stats.cycles, stderr_target_);
       }
     }
     if (o.series_interval_s > 0.0 && t >= c_.next_series) {

@@ -186,7 +186,8 @@ void add_angle_section(Page& page, const RunFolder& f) {
                                                           {"std", "standard deviation (deg)"}, {"upper", "upper angle (deg)"},
                                                           {"lower", "lower angle (deg)"}, {"upper_lower_mean", "(upper + lower) / 2 (deg)"},
                                                           {"dynamic", "dynamic angle (deg)"}, {"samples", "samples in the window"},
-                                                          {"block_size", "block size (samples)"}, {"all_samples", "samples in all"}};
+                                                          {"block_size", "block size (samples)"}, {"cycles", "complete cycles of the swing"},
+                                                          {"all_samples", "samples in all"}};
     for (const auto& [k, label] : labels)
       if (a.contains(k)) rows.emplace_back(label, json_value_text(a[k]));
     for (auto it = a.begin(); it != a.end(); ++it)  // keys added later show too

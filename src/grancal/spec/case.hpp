@@ -224,6 +224,9 @@ struct EarlyStopSpec {
   // up; absent: min_rotation_s. The bed is already flowing there, so it settles to the new
   // speed's angle sooner than from rest.
   std::optional<double> min_after_step_s;
+  // ... and at least this many complete cycles of the angle's swing in the window
+  // (analysis/headline.hpp): a window shorter than a slump of the bed hides its swing
+  std::int64_t min_cycles = 4;
   double stage_min_s(std::size_t stage) const { return stage == 0 ? min_rotation_s : min_after_step_s.value_or(min_rotation_s); }
   Where where;
   bool operator==(const EarlyStopSpec&) const = default;

@@ -118,13 +118,14 @@ EarlyStopSpec read_early_stop(TableReader& root) {
   EarlyStopSpec e;
   e.where = t.where();
   if (!t.present()) {
-    t.declare({"standard_error_deg", "min_rotation_s", "min_after_step_s"});  // valid keys for --set
+    t.declare({"standard_error_deg", "min_rotation_s", "min_after_step_s", "min_cycles"});  // valid keys for --set
     return e;
   }
   e.enabled = true;
   e.standard_error_deg = t.number("standard_error_deg", positive);
   e.min_rotation_s = t.number_or("min_rotation_s", 0.0, non_negative);
   e.min_after_step_s = t.optional_number("min_after_step_s", non_negative);
+  e.min_cycles = t.optional_integer("min_cycles", 2).value_or(e.min_cycles);
   t.finish();
   return e;
 }

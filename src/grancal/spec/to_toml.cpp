@@ -191,6 +191,7 @@ void write_outputs(Writer& w, const OutputSpec& o, const EarlyStopSpec& e) {
   w.key("standard_error_deg", number(e.standard_error_deg));
   w.key("min_rotation_s", number(e.min_rotation_s));
   if (e.min_after_step_s) w.key("min_after_step_s", number(*e.min_after_step_s));
+  w.key("min_cycles", std::to_string(e.min_cycles));
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ TEST(FlowOutput, JsonKeysAndNoFroudeWithoutSpeed) {
   for (const char* key : {"angle_deg", "window", "steady", "steady_from_s", "samples_total", "rise_end_s", "first_avalanche_s",
                           "high_side", "regime", "froude", "mean_particle_speed_m_s", "features"})
     EXPECT_TRUE(j.contains(key)) << key;
-  for (const char* key : {"mean", "std", "stderr", "samples", "block_size", "upper", "lower", "upper_lower_mean"})
+  for (const char* key : {"mean", "std", "stderr", "samples", "block_size", "cycles", "upper", "lower", "upper_lower_mean"})
     EXPECT_TRUE(j["angle_deg"].contains(key)) << key;
   for (const char* key : {"rule", "from_s", "to_s", "samples", "note"}) EXPECT_TRUE(j["window"].contains(key)) << key;
   EXPECT_TRUE(j["froude"].is_null());

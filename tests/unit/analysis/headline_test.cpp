@@ -159,11 +159,20 @@ TEST(HeadlineEarlyStop, FromRestNotBeforeTheFirstAvalanche) {
   cfg.target_stderr_deg = 0.5;
   Series s;
   for (double x : sugar_10rpm_rise) s.add(x);
+  // Before the cycles and the window's error, 21 samples near the top of this rise tested
+  // steady at 0.24 deg and stopped the run. They hold no complete swing: not converged now.
   const HeadlineAngle top = headline_angle(s.t, s.x, cfg);
-  ASSERT_TRUE(top.converged) << top.note;  // what stopped the run at the top of the rise
+  EXPECT_TRUE(top.steady) << top.note;
   EXPECT_TRUE(std::isnan(top.first_avalanche_s));
-  EXPECT_FALSE(early_stop_due(top, true));
-  EXPECT_TRUE(early_stop_due(top, false));  // a flowing bed would stop here
+  EXPECT_LT(top.stats.cycles, 2u);
+  EXPECT_GE(top.stats.stderr_mean, top.stats.std);  // known no better than its std
+  EXPECT_FALSE(top.converged) << top.note;
+  EXPECT_FALSE(early_stop_due(top, false));
+  // and the avalanche alone refuses a converged window from rest before the bed has failed
+  HeadlineAngle no_avalanche = top;
+  no_avalanche.converged = true;
+  EXPECT_FALSE(early_stop_due(no_avalanche, true));
+  EXPECT_TRUE(early_stop_due(no_avalanche, false));  // a flowing bed would stop here
   // the bed fails: down to 45.5 deg in 0.05 s, then flows at 45.5 +- 0.3
   Random rng(5);
   for (int i = 1; i <= 5; ++i) s.add(48.81 - 3.31 * i / 5.0);

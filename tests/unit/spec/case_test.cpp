@@ -169,6 +169,16 @@ TEST(CaseEarlyStop, ALaddersLaterStagesWaitMinAfterStepOrElseMinRotation) {
   EXPECT_THROW(parse_case(minimal_case, "case.toml", {"early_stop.standard_error_deg=0.5", "early_stop.min_after_step_s=-1"}), Error);
 }
 
+TEST(CaseEarlyStop, MinCyclesDefaultsToFourAndIsAnIntegerOfAtLeastTwo) {
+  const CaseSpec a = parse_case(minimal_case, "case.toml", {"early_stop.standard_error_deg=0.5"});
+  EXPECT_EQ(a.early_stop.min_cycles, 4);
+  const CaseSpec b = parse_case(minimal_case, "case.toml", {"early_stop.standard_error_deg=0.5", "early_stop.min_cycles=6"});
+  EXPECT_EQ(b.early_stop.min_cycles, 6);
+  EXPECT_EQ(parse_case(to_toml(b), "again.toml").early_stop.min_cycles, 6);  // the run folder's case.toml
+  for (const char* bad : {"early_stop.min_cycles=1", "early_stop.min_cycles=2.5", "early_stop.min_cycles=-3"})
+    EXPECT_THROW(parse_case(minimal_case, "case.toml", {"early_stop.standard_error_deg=0.5", bad}), Error) << bad;
+}
+
 TEST(CaseErrors, ALaddersSpeedsMustRiseAndStayBelowTheCriticalSpeed) {
   expect_error_at(insert_after(34, "step_up_rpm = [40, 40]"), 35, 15, "the ladder's speeds must rise: 40 rpm follows 40 rpm");
   expect_error_at(insert_after(34, "step_up_rpm = [20]"), 35, 15, "must rise: 20 rpm follows 30 rpm");
