@@ -84,9 +84,10 @@ void dry_run(const campaign::CalibrateOptions& o) {
   const double wall = rate > 0 ? total / rate : 0;
   std::printf("%s", fmt::format("  per parameter set: at most {:.4g} particle-steps (settling {} ; rotation at every speed "
                                 "{:.4g})\n  campaign: at most {:.4g} particle-steps\n"
-                                "  engine rate measured on the base case's placed fill: {:.3g} particle-steps/s per run\n"
-                                "  estimated: at most {:.0f} s ({:.1f} h) of one run's cores; divide by the runs at once "
-                                "(--jobs) for the wall time\n",
+                                "  engine rate measured on the base case's fill after a fall of 0.06 s: {:.3g} "
+                                "particle-steps/s per run\n"
+                                "  estimated: {:.0f} s ({:.1f} h) of one run's cores with every run to its full length (an "
+                                "early stop ends runs earlier); divide by the runs at once (--jobs) for the wall time\n",
                                 per_set, spec.experiment.reuse_beds ? fmt::format("{:.4g} once", settle)
                                                                     : fmt::format("{:.4g} per run", settle),
                                 rotate, total, rate, wall, wall / 3600).c_str());

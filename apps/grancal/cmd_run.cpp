@@ -40,11 +40,13 @@ void print_estimate(const drum::DrumSetup& setup, const drum::RunEstimate& e) {
                                 "  particles: {} placed, {} rotating; dt {:.3g} s\n"
                                 "  settle: at most {:.4g} steps ({:.3g} s cap); rotation: {:.4g} steps ({:.4g} s)\n"
                                 "  work: at most {:.4g} particle-steps\n"
-                                "  engine rate measured on this case's placed fill ({} threads): {:.3g} particle-steps/s\n"
-                                "  estimated wall time: at most {:.0f} s ({:.1f} min); settling usually ends earlier, "
-                                "a settled bed has more contacts than the loose fill\n",
+                                "  engine rate measured on {} ({} threads): {:.3g} particle-steps/s\n"
+                                "  estimated wall time: {:.0f} s ({:.1f} min) with settling to its cap (it usually ends "
+                                "earlier) and the full rotation (an early stop ends it earlier)\n",
                                 setup.spec.info.name, e.placed, e.rotating, setup.timestep.dt, e.settle_steps,
                                 setup.spec.settling.max_time_s, e.rotate_steps, setup.rotation_time, e.particle_steps,
+                                fmt::format("this case's fill after a fall of 0.06 s ({:.1f} s; {:.2f} contacts per particle)",
+                                            e.fall_wall_s, e.contacts_per_particle),
                                 e.threads, e.rate, e.wall_s, e.wall_s / 60.0).c_str());
 }
 

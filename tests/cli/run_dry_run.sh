@@ -16,7 +16,8 @@ placed, rotating = map(int, re.search(r"particles: (\d+) placed, (\d+) rotating"
 settle, rotate = map(float, re.search(r"settle: at most ([0-9.e+]+) steps .*rotation: ([0-9.e+]+) steps", text).groups())
 work = float(re.search(r"work: at most ([0-9.e+]+) particle-steps", text).group(1))
 rate = float(re.search(r"\): ([0-9.e+]+) particle-steps/s", text).group(1))
-wall = float(re.search(r"estimated wall time: at most ([0-9.]+) s", text).group(1))
+assert "fill after a fall of 0.06 s" in text, text  # the rate of the packed fill, not of the loose placement
+wall = float(re.search(r"estimated wall time: ([0-9.]+) s", text).group(1))
 # tiny.toml: settling.max_time_s 0.25 at 1/100 of the stiffness (10 dt), then at most 0.05 s
 # at 1/10 (sqrt(10) dt) and 0.05 s at full stiffness (dt), +0.02 s relaxation after levelling;
 # rotation 0.2 s; dt is printed to 3 digits, hence 0.5 % (the exact arithmetic:

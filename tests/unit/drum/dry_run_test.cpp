@@ -28,6 +28,15 @@ TEST(DryRun, StepsParticleStepsAndWallTime) {
   EXPECT_GT(e.rate, 0.0);
   EXPECT_NEAR(e.wall_s, e.particle_steps / e.rate, 1e-9 * e.wall_s);
   EXPECT_EQ(e.threads, 1);
+  // the rate is measured on the fill after a fall at the first settling stage, where it
+  // packs (the loose placement touches almost nothing); each pair counts once, so a packed
+  // bed with about six neighbours per particle holds about 3 contacts per particle
+  EXPECT_GT(e.fall_wall_s, 0.0);
+  EXPECT_GT(e.contacts_per_particle, 1.5);
+  EXPECT_LE(e.contacts_per_particle, 4.0);
+  const RunEstimate counted = estimate_run(s, false, false, 1, 0.0);  // no measurement
+  EXPECT_EQ(counted.particle_steps, e.particle_steps);
+  EXPECT_EQ(counted.rate, 0.0);
   // from a bed: no settling; settle only: no rotation
   EXPECT_EQ(estimate_run(s, true, false, 1, 0.05).settle_steps, 0.0);
   EXPECT_EQ(estimate_run(s, false, true, 1, 0.05).rotate_steps, 0.0);
