@@ -146,11 +146,20 @@ void print_summary(const std::filesystem::path& path) {
                                   w.value("note", std::string()),
                                   number(a["upper"]), number(a["lower"]), number(a["upper_lower_mean"]),
                                   j.value("regime", std::string("?"))).c_str());
-    if (j.contains("early_stopped"))
-      std::printf("  %s\n", j.value("early_stopped", false)
-                                ? "ended by the early stop: steady, enough cycles, standard error at the target"
-                                : "ran its full length (the cap in rotation.revolutions or duration_s): the early stop's "
-                                  "target was not reached, or there is no [early_stop]");
+    if (j.contains("early_stopped")) {
+      const nlohmann::json& e = j.contains("early_stop") ? j["early_stop"] : nlohmann::json(nullptr);
+      if (j.value("early_stopped", false)) {
+        std::printf("  ended by the early stop: steady over enough swings, standard error at the target\n");
+      } else if (e.is_object()) {
+        std::printf("%s", fmt::format("  ran its full length (rotation.revolutions or duration_s): the early stop waits for a "
+                                      "steady window of at least {} complete swings with a standard error of at most {:.3g} "
+                                      "deg; this window has {} and {:.2f} deg{}\n",
+                                      e.value("min_cycles", 0), number(e["standard_error_deg"]), a.value("cycles", 0),
+                                      number(a["stderr"]), j.value("steady", false) ? "" : " and is not steady").c_str());
+      } else {
+        std::printf("  ran its full length (no [early_stop])\n");
+      }
+    }
   } else if (!j.contains("settled_bed")) {
     std::printf("  no angle measured (output.angle_interval_s = 0, or no snapshot showed a bed)\n");
   }

@@ -557,6 +557,12 @@ class DrumRun {
   nlohmann::json summary_json() const {
     nlohmann::json j = base_summary();
     j["early_stopped"] = c_.early_stopped;
+    // what the early stop waited for (null without one): the reader of a run that ran its
+    // full length sees what its window lacked
+    j["early_stop"] = stderr_target_ > 0.0 ? nlohmann::json{{"standard_error_deg", stderr_target_},
+                                                            {"min_cycles", setup_.spec.early_stop.min_cycles},
+                                                            {"min_rotation_s", setup_.spec.early_stop.min_rotation_s}}
+                                           : nlohmann::json(nullptr);
     if (setup_.stage_rpm.size() > 1) {
       // a speed ladder: the top-level measurement is the last stage's (the state the run ends in)
       const double rpm = setup_.stage_rpm[stages_.size() - 1];

@@ -53,7 +53,10 @@ TEST(DrumRun, TinyCaseEndToEnd) {
   EXPECT_NEAR(j.at("dt_over_rayleigh").get<double>(), 0.2, 1e-12);
   EXPECT_DOUBLE_EQ(j.at("rpm").get<double>(), 50.0);
   EXPECT_NEAR(j.at("froude").get<double>(), s.froude, 1e-12);
+  EXPECT_TRUE(j.at("early_stop").is_null());  // the case has no [early_stop]
+  EXPECT_FALSE(j.at("early_stopped").get<bool>());
   ASSERT_TRUE(j.at("angle_deg").is_object());
+  EXPECT_TRUE(j["angle_deg"].at("cycles").is_number_unsigned());
   // one angle sample per 0.01 s of the 0.3 s rotation: 30 (+- 1 at the ends)
   EXPECT_NEAR(j.at("samples_total").get<double>(), 30.0, 1.0);
   const double angle = j["angle_deg"].at("mean").get<double>();
@@ -89,6 +92,25 @@ class StopWhenFileAppears {
   std::atomic<bool> done_{false};
   std::thread worker_;
 };
+
+TEST(DrumRun, TheSummarySaysWhatTheEarlyStopWaitedFor) {
+  // the summary records the early stop's settings, and a run it ended met them
+  const DrumSetup s = small_setup({"early_stop.standard_error_deg=0.5", "early_stop.min_cycles=3", "early_stop.min_rotation_s=0.1"});
+  TempDir dir("early-stop-target");
+  run_drum(s, quiet_options(dir.path()));
+  const auto j = read_json(dir.path() / "summary.json");
+  ASSERT_TRUE(j.at("early_stop").is_object());
+  EXPECT_EQ(j["early_stop"].at("standard_error_deg").get<double>(), 0.5);
+  EXPECT_EQ(j["early_stop"].at("min_cycles").get<int>(), 3);
+  EXPECT_EQ(j["early_stop"].at("min_rotation_s").get<double>(), 0.1);
+  const bool stopped = j.at("early_stopped").get<bool>();
+  const auto cycles = j.at("angle_deg").at("cycles").get<std::size_t>();
+  if (stopped) {  // an early stop implies what it waited for
+    EXPECT_GE(cycles, 3u);
+    EXPECT_LE(j.at("angle_deg").at("stderr").get<double>(), 0.5);
+    EXPECT_TRUE(j.at("steady").get<bool>());
+  }
+}
 
 TEST(DrumRun, ResumeEqualsUninterrupted) {
   const DrumSetup s = small_setup({"output.vtk_interval_s=0.05"});
