@@ -48,7 +48,6 @@ RunEstimate estimate_run(const DrumSetup& setup, bool from_bed, bool settle_only
   const auto fall_start = Clock::now();
   run_steps(model, state, static_cast<std::int64_t>(std::ceil(fall_s / model.dt)));
   e.fall_wall_s = std::chrono::duration<double>(Clock::now() - fall_start).count();
-  for (int k = 0; k < 5; ++k) step(model, state);  // first list build and allocations, untimed
   const auto t0 = Clock::now();
   double done = 0, elapsed = 0;
   while (elapsed < measure_s && done < 5e8) {
