@@ -22,7 +22,7 @@
 // the angle's swing in the window, and a standard error at most target_stderr_deg (> 0).
 // Without the cycles a window shorter than one slump of the bed can test steady with a small
 // block-average error: the sugar drum at 30 rpm stopped on 0.6 s at 48.41 +- 0.38 deg where
-// its angle swings by 5-9 deg every 0.3-0.5 s (docs/MEASUREMENT.md).
+// its angle swings by 3-9 deg every 0.3-0.6 s (docs/MEASUREMENT.md).
 #include <cmath>
 #include <cstddef>
 #include <span>
