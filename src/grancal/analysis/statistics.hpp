@@ -11,8 +11,8 @@
 //    remainder agree within 3 combined standard errors (no drift).
 //  - regenerative cycles (Crane & Iglehart 1975; the ratio estimator of Law & Kelton,
 //    "Simulation Modeling and Analysis", section 9.5.3): a slumping bed's angle swings
-//    through cycles much longer than a block of a short window (the sugar drum: 5-9 deg
-//    every 0.3-0.5 s), which block averaging cannot see. The series is cut at each upward
+//    through cycles much longer than a block of a short window (the sugar drum: 3-9 deg
+//    every 0.3-0.6 s), which block averaging cannot see. The series is cut at each upward
 //    crossing of its mean (from below mean - h to above mean + h, h = half its standard
 //    deviation, so that noise about the mean is not a crossing); over the m complete cycles,
 //    Y_k the sum and L_k the number of samples of cycle k, r = sum Y / sum L and
