@@ -14,6 +14,12 @@
 
 namespace grancal::contact {
 
+// Particle-wall contacts (Wall = true) run through the same loop: the wall has infinite
+// radius and mass (R* = R_i, m* = m_i, c_j = 0), and the batch holds the contact's unit
+// normal in d and its overlap in delta, as the wall's geometry gives them; vr = v_i - the
+// wall's velocity at the contact, w_j = the wall's angular velocity or zero (the rolling
+// model's relative spin w_i - w_j; the lever c_j w_j vanishes).
+
 // Lanes per batch; a multiple of every SIMD width the loop may run at.
 inline constexpr int batch_capacity = 64;
 
@@ -24,6 +30,7 @@ struct PairBatch {
   alignas(64) double wix[batch_capacity], wiy[batch_capacity], wiz[batch_capacity];
   alignas(64) double wjx[batch_capacity], wjy[batch_capacity], wjz[batch_capacity];
   alignas(64) double ri[batch_capacity], rj[batch_capacity], mi[batch_capacity], mj[batch_capacity];
+  alignas(64) double delta[batch_capacity];  // walls only: the overlap (d is then the unit normal)
   alignas(64) double y_star[batch_capacity], g_star[batch_capacity], damp_n[batch_capacity];
   alignas(64) double damp_t[batch_capacity], mu[batch_capacity], mu_r[batch_capacity];
   // history in (before the step) and out (after): tangential spring s, rolling spring M
@@ -37,19 +44,30 @@ struct PairBatch {
 
 // Evaluates lanes [0, count) of b; count must be a multiple of 8 (pad with copies of a
 // real lane). Updates the history arrays in place.
-template <RollingModel R, bool LimitForce>
+template <RollingModel R, bool LimitForce, bool Wall = false>
 inline void hertz_mindlin_batch(PairBatch& b, int count, double dt) {
 #pragma omp simd
   for (int a = 0; a < count; ++a) {
-    // geometry: en = d/|d|, delta = R_i + R_j - |d|, 1/R* = 1/R_i + 1/R_j, 1/m* = 1/m_i + 1/m_j
-    const double d = std::sqrt(b.dx[a] * b.dx[a] + b.dy[a] * b.dy[a] + b.dz[a] * b.dz[a]);
-    const double inv_d = 1.0 / d;
-    const double enx = b.dx[a] * inv_d, eny = b.dy[a] * inv_d, enz = b.dz[a] * inv_d;
-    const double rsum = b.ri[a] + b.rj[a];
-    const double delta = rsum - d;
-    const double r_star = b.ri[a] * b.rj[a] / rsum;
-    const double m_star = b.mi[a] * b.mj[a] / (b.mi[a] + b.mj[a]);
-    const double c_i = b.ri[a] - 0.5 * delta, c_j = b.rj[a] - 0.5 * delta;
+    double enx, eny, enz, delta, r_star, m_star, c_i, c_j;
+    if constexpr (Wall) {
+      enx = b.dx[a]; eny = b.dy[a]; enz = b.dz[a];
+      delta = b.delta[a];
+      r_star = b.ri[a];
+      m_star = b.mi[a];
+      c_i = b.ri[a] - 0.5 * delta;
+      c_j = 0.0;
+    } else {
+      // geometry: en = d/|d|, delta = R_i + R_j - |d|, 1/R* = 1/R_i + 1/R_j, 1/m* = 1/m_i + 1/m_j
+      const double d = std::sqrt(b.dx[a] * b.dx[a] + b.dy[a] * b.dy[a] + b.dz[a] * b.dz[a]);
+      const double inv_d = 1.0 / d;
+      enx = b.dx[a] * inv_d; eny = b.dy[a] * inv_d; enz = b.dz[a] * inv_d;
+      const double rsum = b.ri[a] + b.rj[a];
+      delta = rsum - d;
+      r_star = b.ri[a] * b.rj[a] / rsum;
+      m_star = b.mi[a] * b.mj[a] / (b.mi[a] + b.mj[a]);
+      c_i = b.ri[a] - 0.5 * delta;
+      c_j = b.rj[a] - 0.5 * delta;
+    }
     const double sqrt_rd = std::sqrt(r_star * delta);         // sqrt(R* delta)
     const double sqrt_m_sqrt_rd = std::sqrt(m_star * sqrt_rd);  // sqrt(m* sqrt(R* delta))
 

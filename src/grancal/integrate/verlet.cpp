@@ -32,10 +32,7 @@ void verlet_kick(ParticleStore& p, double dt, std::span<const double> work) {
 #pragma omp parallel if (n > 2000)
   {
     const auto [lo, hi] = split_by_work(work, n, omp_get_thread_num(), omp_get_num_threads());
-    for (int i = lo; i < hi; ++i) {
-      p.v[i] += p.f[i] * (half * p.inv_mass[i]);
-      p.w[i] += p.t[i] * (half * p.inv_inertia[i]);
-    }
+    verlet_kick_range(p, half, lo, hi);
   }
 }
 

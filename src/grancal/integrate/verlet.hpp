@@ -18,4 +18,14 @@ double verlet_kick_drift(ParticleStore& p, double dt, const std::vector<Vec3>& r
 // Second half-kick with the new forces and torques.
 void verlet_kick(ParticleStore& p, double dt, std::span<const double> work = {});
 
+// The half-kick of slots [lo, hi): v += (dt/2) F/m, w += (dt/2) T/I (half = dt/2). The force
+// evaluation calls it on each thread's own slots as soon as their forces are complete
+// (sim/forces.cpp), which saves the step a pass over the particles and a thread barrier.
+inline void verlet_kick_range(ParticleStore& p, double half, int lo, int hi) {
+  for (int i = lo; i < hi; ++i) {
+    p.v[i] += p.f[i] * (half * p.inv_mass[i]);
+    p.w[i] += p.t[i] * (half * p.inv_inertia[i]);
+  }
+}
+
 }  // namespace grancal

@@ -11,6 +11,7 @@
 
 #include "grancal/contact/hertz_mindlin.hpp"
 #include "grancal/core/work_split.hpp"
+#include "grancal/integrate/verlet.hpp"
 #include "grancal/mesh/motion.hpp"
 #include "grancal/sim/step.hpp"
 
@@ -54,8 +55,73 @@ inline void wall_contact(const Model& model, ParticleStore& p, int i, int wall_t
   load.axial_torque += dot(tw, wall_axis);
 }
 
+// Pads lanes [count, padded) of a batch with copies of lane 0 (their results are not used).
+void pad_batch(contact::PairBatch& b, int count, int padded) {
+  for (int a = count; a < padded; ++a) {
+    for (double* v : {b.dx, b.dy, b.dz, b.vx, b.vy, b.vz, b.wix, b.wiy, b.wiz, b.wjx, b.wjy, b.wjz, b.ri, b.rj,
+                      b.mi, b.mj, b.delta, b.y_star, b.g_star, b.damp_n, b.damp_t, b.mu, b.mu_r, b.sx, b.sy, b.sz,
+                      b.rx, b.ry, b.rz})
+      v[a] = v[0];
+  }
+}
+
+// The queued wall contacts through the batched law (Wall = true), then their forces,
+// torques, histories and the walls' loads, in the order they were queued.
 template <RollingModel R, bool Limit>
-inline void plane_contacts(const Model& model, State& s, int i, Accumulator& acc, bool update_history) {
+[[gnu::noinline]] void flush_walls(const Model& model, ThreadScratch& sc, Accumulator& acc, bool update_history) {
+  const int count = sc.wall_count;
+  if (count == 0) return;
+  sc.wall_count = 0;
+  contact::PairBatch& b = *sc.wall_batch;
+  const int padded = (count + 7) / 8 * 8;
+  pad_batch(b, count, padded);
+  contact::hertz_mindlin_batch<R, Limit, true>(b, padded, model.dt);
+  for (int a = 0; a < count; ++a) {
+    const WallLane& l = sc.wall_lanes[a];
+    if (update_history) *l.history = {{b.sx[a], b.sy[a], b.sz[a]}, {b.rx[a], b.ry[a], b.rz[a]}};
+    const Vec3 f{b.fx[a], b.fy[a], b.fz[a]};
+    acc.f[l.i] += f;
+    acc.t[l.i] += Vec3{b.tix[a], b.tiy[a], b.tiz[a]};
+    WallLoad& load = acc.walls[l.wall];
+    load.force -= f;
+    // the wall receives -F at the contact point and the reaction of the rolling couple (torque_j)
+    const Vec3 tw = cross(l.contact - l.ref, -f) + Vec3{b.tjx[a], b.tjy[a], b.tjz[a]};
+    load.torque += tw;
+    load.axial_torque += dot(tw, l.axis);
+  }
+}
+
+// Queues particle i's contact with a plane or cylinder wall for the batched law; the
+// arguments are those of wall_contact.
+template <RollingModel R, bool Limit>
+inline void queue_wall_contact(const Model& model, State& s, ThreadScratch& sc, Accumulator& acc, int i, int wall_type,
+                               const Vec3& en, double delta, const Vec3& contact, const Vec3& wall_v,
+                               const Vec3& wall_w, const Vec3& wall_ref, const Vec3& wall_axis, PairHistory& history,
+                               int wall, bool update_history) {
+  const ParticleStore& p = s.particles;
+  contact::PairBatch& b = *sc.wall_batch;
+  const int a = sc.wall_count;
+  const Vec3 vr = p.v[i] - wall_v;
+  const Vec3 wj = model.law.wall_rolling_relative ? wall_w : Vec3{};  // w_r = w_i - w_j
+  b.dx[a] = en.x; b.dy[a] = en.y; b.dz[a] = en.z;
+  b.delta[a] = delta;
+  b.vx[a] = vr.x; b.vy[a] = vr.y; b.vz[a] = vr.z;
+  b.wix[a] = p.w[i].x; b.wiy[a] = p.w[i].y; b.wiz[a] = p.w[i].z;
+  b.wjx[a] = wj.x; b.wjy[a] = wj.y; b.wjz[a] = wj.z;
+  b.ri[a] = p.radius[i]; b.mi[a] = p.mass[i];
+  b.rj[a] = 0.0; b.mj[a] = 0.0;  // not used by the wall law
+  const PairConstants& c = model.pairs(p.type[i], wall_type);
+  b.y_star[a] = c.y_star; b.g_star[a] = c.g_star; b.damp_n[a] = c.damp_n;
+  b.damp_t[a] = c.damp_t; b.mu[a] = c.mu; b.mu_r[a] = c.mu_r;
+  b.sx[a] = history.shear.x; b.sy[a] = history.shear.y; b.sz[a] = history.shear.z;
+  b.rx[a] = history.roll.x; b.ry[a] = history.roll.y; b.rz[a] = history.roll.z;
+  sc.wall_lanes[a] = {i, wall, &history, contact, wall_ref, wall_axis};
+  if (++sc.wall_count == contact::batch_capacity) flush_walls<R, Limit>(model, sc, acc, update_history);
+}
+
+template <RollingModel R, bool Limit>
+inline void plane_contacts(const Model& model, State& s, ThreadScratch& sc, int i, Accumulator& acc,
+                           bool update_history) {
   ParticleStore& p = s.particles;
   const int slots = model.wall_slots();
   for (int q = 0; q < static_cast<int>(model.planes.size()); ++q) {
@@ -71,13 +137,14 @@ inline void plane_contacts(const Model& model, State& s, int i, Accumulator& acc
     const Vec3 contact = p.x[i] - w.normal * dist;
     const Vec3 wall_w = w.normal * w.spin.omega_at(s.time);
     const Vec3 wall_v = cross(wall_w, contact - w.point);
-    wall_contact<R, Limit>(model, p, i, w.type, w.normal, delta, contact, wall_v, wall_w, w.point, w.normal,
-                           s.wall_history[slot], acc, q, update_history);
+    queue_wall_contact<R, Limit>(model, s, sc, acc, i, w.type, w.normal, delta, contact, wall_v, wall_w, w.point,
+                                 w.normal, s.wall_history[slot], q, update_history);
   }
 }
 
 template <RollingModel R, bool Limit>
-inline void cylinder_contacts(const Model& model, State& s, int i, Accumulator& acc, bool update_history) {
+inline void cylinder_contacts(const Model& model, State& s, ThreadScratch& sc, int i, Accumulator& acc,
+                              bool update_history) {
   ParticleStore& p = s.particles;
   const int slots = model.wall_slots();
   const int planes = static_cast<int>(model.planes.size());
@@ -99,8 +166,9 @@ inline void cylinder_contacts(const Model& model, State& s, int i, Accumulator& 
         s.wall_touching[slot] = 1;
         const Vec3 out = radial / r;
         const Vec3 contact = w.center + w.axis * axial + out * w.radius;
-        wall_contact<R, Limit>(model, p, i, w.type, -out, delta, contact, cross(wall_w, contact - w.center), wall_w,
-                               w.center, w.axis, s.wall_history[slot], acc, wall, update_history);
+        queue_wall_contact<R, Limit>(model, s, sc, acc, i, w.type, -out, delta, contact,
+                                     cross(wall_w, contact - w.center), wall_w, w.center, w.axis, s.wall_history[slot],
+                                     wall, update_history);
       } else if (s.wall_touching[slot]) {
         s.wall_touching[slot] = 0;
         s.wall_history[slot] = {};
@@ -116,8 +184,9 @@ inline void cylinder_contacts(const Model& model, State& s, int i, Accumulator& 
         s.wall_touching[slot] = 1;
         const Vec3 en = w.axis * (-sign);
         const Vec3 contact = p.x[i] - en * dist;
-        wall_contact<R, Limit>(model, p, i, w.type, en, delta, contact, cross(wall_w, contact - w.center), wall_w,
-                               w.center, w.axis, s.wall_history[slot], acc, wall, update_history);
+        queue_wall_contact<R, Limit>(model, s, sc, acc, i, w.type, en, delta, contact,
+                                     cross(wall_w, contact - w.center), wall_w, w.center, w.axis, s.wall_history[slot],
+                                     wall, update_history);
       } else if (s.wall_touching[slot]) {
         s.wall_touching[slot] = 0;
         s.wall_history[slot] = {};
@@ -213,12 +282,33 @@ struct Range {
   bool owns(int j) const { return j >= lo && j < hi; }
 };
 
-template <RollingModel R, bool Limit>
-void flush_batch(const Model& model, State& s, ThreadScratch& sc, int count, const Range& own, bool update_history) {
+// Out of line: inlined into pair_contacts' detection scan, its code would take the scan's
+// registers (g++ then reloads the array pointers and x_i from the stack on every entry).
+// Single: all particles have one type (NeighborState::single_type), so every lane has the
+// same pair constants: they fill the batch once, and the gather skips them.
+template <RollingModel R, bool Limit, bool Single>
+[[gnu::noinline]] void flush_batch(const Model& model, State& s, ThreadScratch& sc, int count, const Range& own, bool update_history) {
   if (count == 0) return;
   ParticleStore& p = s.particles;
   PairList& list = s.pairs;
   contact::PairBatch& b = *sc.batch;
+  if constexpr (Single) {
+    const PairConstants& c = model.pairs(s.neighbor.single_type, s.neighbor.single_type);
+    const PairConstants& have = sc.batch_constants;
+    if (!sc.batch_constants_valid || c.y_star != have.y_star || c.g_star != have.g_star || c.damp_n != have.damp_n ||
+        c.damp_t != have.damp_t || c.mu != have.mu || c.mu_r != have.mu_r) {
+      std::fill_n(b.y_star, contact::batch_capacity, c.y_star);
+      std::fill_n(b.g_star, contact::batch_capacity, c.g_star);
+      std::fill_n(b.damp_n, contact::batch_capacity, c.damp_n);
+      std::fill_n(b.damp_t, contact::batch_capacity, c.damp_t);
+      std::fill_n(b.mu, contact::batch_capacity, c.mu);
+      std::fill_n(b.mu_r, contact::batch_capacity, c.mu_r);
+      sc.batch_constants = c;
+      sc.batch_constants_valid = true;
+    }
+  } else {
+    sc.batch_constants_valid = false;
+  }
   for (int a = 0; a < count; ++a) {
     const int k = sc.batch_k[a], i = sc.batch_i[a], j = list.partner[k];
     const Vec3 d = p.x[i] - p.x[j], vr = p.v[i] - p.v[j];
@@ -228,21 +318,18 @@ void flush_batch(const Model& model, State& s, ThreadScratch& sc, int count, con
     b.wjx[a] = p.w[j].x; b.wjy[a] = p.w[j].y; b.wjz[a] = p.w[j].z;
     b.ri[a] = p.radius[i]; b.rj[a] = p.radius[j];
     b.mi[a] = p.mass[i]; b.mj[a] = p.mass[j];
-    const PairConstants& c = model.pairs(p.type[i], p.type[j]);
-    b.y_star[a] = c.y_star; b.g_star[a] = c.g_star; b.damp_n[a] = c.damp_n;
-    b.damp_t[a] = c.damp_t; b.mu[a] = c.mu; b.mu_r[a] = c.mu_r;
+    if constexpr (!Single) {
+      const PairConstants& c = model.pairs(p.type[i], p.type[j]);
+      b.y_star[a] = c.y_star; b.g_star[a] = c.g_star; b.damp_n[a] = c.damp_n;
+      b.damp_t[a] = c.damp_t; b.mu[a] = c.mu; b.mu_r[a] = c.mu_r;
+    }
     const PairHistory& h = list.history[k];
     b.sx[a] = h.shear.x; b.sy[a] = h.shear.y; b.sz[a] = h.shear.z;
     b.rx[a] = h.roll.x; b.ry[a] = h.roll.y; b.rz[a] = h.roll.z;
   }
-  // pad to whole SIMD vectors with copies of lane 0 (their results are not used)
+  // pad to whole SIMD vectors
   const int padded = (count + 7) / 8 * 8;
-  for (int a = count; a < padded; ++a) {
-    for (double* v : {b.dx, b.dy, b.dz, b.vx, b.vy, b.vz, b.wix, b.wiy, b.wiz, b.wjx, b.wjy, b.wjz, b.ri, b.rj,
-                      b.mi, b.mj, b.y_star, b.g_star, b.damp_n, b.damp_t, b.mu, b.mu_r, b.sx, b.sy, b.sz, b.rx,
-                      b.ry, b.rz})
-      v[a] = v[0];
-  }
+  pad_batch(b, count, padded);
   contact::hertz_mindlin_batch<R, Limit>(b, padded, model.dt);
   for (int a = 0; a < count; ++a) {
     const int k = sc.batch_k[a], i = sc.batch_i[a], j = list.partner[k];
@@ -264,7 +351,7 @@ void flush_batch(const Model& model, State& s, ThreadScratch& sc, int count, con
 // Every pair owned by the particles of the range. The arrays are read through local
 // pointers: the byte-wide stores to `touching` may alias anything, and would otherwise make
 // the compiler reload every vector's data pointer and x_i on each list entry.
-template <RollingModel R, bool Limit>
+template <RollingModel R, bool Limit, bool Single>
 void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range& own, bool update_history) {
   PairList& list = s.pairs;
   const Vec3* __restrict x = s.particles.x.data();
@@ -279,6 +366,7 @@ void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range&
     const double xi = x[i].x, yi = x[i].y, zi = x[i].z, ri = radius[i];
     for (int k = offset[i], end = offset[i + 1]; k < end; ++k) {
       const int j = partner[k];
+      __builtin_prefetch(&list.history[static_cast<std::size_t>(k)]);
       const double dx = xi - x[j].x, dy = yi - x[j].y, dz = zi - x[j].z, rsum = ri + radius[j];
       // whether the pair touches is as likely as not: no branch on it, only on the rare events
       const unsigned touch = dx * dx + dy * dy + dz * dz < rsum * rsum ? 1u : 0u;
@@ -291,12 +379,12 @@ void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range&
         list.history[static_cast<std::size_t>(k)] = {};
       }
       if (count == contact::batch_capacity) [[unlikely]] {
-        flush_batch<R, Limit>(model, s, sc, count, own, update_history);
+        flush_batch<R, Limit, Single>(model, s, sc, count, own, update_history);
         count = 0;
       }
     }
   }
-  flush_batch<R, Limit>(model, s, sc, count, own, update_history);
+  flush_batch<R, Limit, Single>(model, s, sc, count, own, update_history);
 }
 
 // The estimated work of each particle's slot, as a prefix sum (work[i] = the work of slots
@@ -377,8 +465,9 @@ bool wall_candidates_valid(const Model& model, const NeighborState& nb) {
   return true;
 }
 
+// kick_half_dt > 0: each thread then half-kicks its own particles by it (compute_forces_and_kick).
 template <RollingModel R, bool Limit>
-void compute_forces_with(const Model& model, State& s, bool update_history) {
+void compute_forces_with(const Model& model, State& s, bool update_history, double kick_half_dt) {
   ParticleStore& p = s.particles;
   const int n = p.size();
   const int walls = model.wall_count();
@@ -400,6 +489,7 @@ void compute_forces_with(const Model& model, State& s, bool update_history) {
   const int threads = omp_get_max_threads();
   if (static_cast<int>(s.scratch.size()) < threads) s.scratch.resize(static_cast<std::size_t>(threads));
   s.wall_loads.assign(static_cast<std::size_t>(walls), WallLoad{});
+  int used_threads = 1;
 #pragma omp parallel if (n > 500)
   {
     const int tid = omp_get_thread_num();
@@ -408,19 +498,22 @@ void compute_forces_with(const Model& model, State& s, bool update_history) {
     const auto [lo, hi] = split_by_work(s.neighbor.work, n, tid, nt);
     const Range own{lo, hi};
     sc.ghosts.clear();
+    sc.wall_count = 0;
     sc.walls.assign(static_cast<std::size_t>(walls), WallLoad{});
     Accumulator acc{p.f.data(), p.t.data(), sc.walls.data()};
     for (int i = own.lo; i < own.hi; ++i) {
       p.f[i] = model.gravity * p.mass[i];
       p.t[i] = Vec3{};
     }
-    pair_contacts<R, Limit>(model, s, sc, own, update_history);
+    if (s.neighbor.single_type >= 0) pair_contacts<R, Limit, true>(model, s, sc, own, update_history);
+    else pair_contacts<R, Limit, false>(model, s, sc, own, update_history);
     if (have_walls) {
       const std::vector<int>& cand = s.neighbor.wall_candidates;
       for (auto c = std::lower_bound(cand.begin(), cand.end(), own.lo); c != cand.end() && *c < own.hi; ++c) {
-        plane_contacts<R, Limit>(model, s, *c, acc, update_history);
-        cylinder_contacts<R, Limit>(model, s, *c, acc, update_history);
+        plane_contacts<R, Limit>(model, s, sc, *c, acc, update_history);
+        cylinder_contacts<R, Limit>(model, s, sc, *c, acc, update_history);
       }
+      flush_walls<R, Limit>(model, sc, acc, update_history);  // before the meshes: the same order of sums
     }
     if (have_meshes)
       for (int i = own.lo; i < own.hi; ++i) mesh_contacts<R, Limit>(model, s, i, acc, sc, first_mesh_wall, update_history, sweep_speed);
@@ -434,35 +527,43 @@ void compute_forces_with(const Model& model, State& s, bool update_history) {
           p.t[g.j] += g.t;
         }
     }
-#pragma omp barrier
-#pragma omp single
-    for (int q = 0; q < nt; ++q)
-      for (int w = 0; w < walls; ++w) {
-        const WallLoad& l = s.scratch[static_cast<std::size_t>(q)].walls[static_cast<std::size_t>(w)];
-        WallLoad& total = s.wall_loads[static_cast<std::size_t>(w)];
-        total.force += l.force;
-        total.torque += l.torque;
-        total.axial_torque += l.axial_torque;
-      }
+    // this range's forces are complete
+    if (kick_half_dt > 0.0) verlet_kick_range(p, kick_half_dt, own.lo, own.hi);
+    if (tid == 0) used_threads = nt;
   }
+  // the walls' loads, summed in thread order (deterministic)
+  for (int q = 0; q < used_threads; ++q)
+    for (int w = 0; w < walls; ++w) {
+      const WallLoad& l = s.scratch[static_cast<std::size_t>(q)].walls[static_cast<std::size_t>(w)];
+      WallLoad& total = s.wall_loads[static_cast<std::size_t>(w)];
+      total.force += l.force;
+      total.torque += l.torque;
+      total.axial_torque += l.axial_torque;
+    }
 }
 
 template <RollingModel R>
-void compute_forces_rolling(const Model& model, State& s, bool update_history) {
-  if (model.law.limit_force) compute_forces_with<R, true>(model, s, update_history);
-  else compute_forces_with<R, false>(model, s, update_history);
+void compute_forces_rolling(const Model& model, State& s, bool update_history, double kick_half_dt) {
+  if (model.law.limit_force) compute_forces_with<R, true>(model, s, update_history, kick_half_dt);
+  else compute_forces_with<R, false>(model, s, update_history, kick_half_dt);
+}
+
+void compute_forces_then_kick(const Model& model, State& s, bool update_history, double kick_half_dt) {
+  if (s.neighbor.dirty) rebuild_neighbors(model, s);
+  switch (model.law.rolling) {
+    case RollingModel::none: compute_forces_rolling<RollingModel::none>(model, s, update_history, kick_half_dt); break;
+    case RollingModel::cdt: compute_forces_rolling<RollingModel::cdt>(model, s, update_history, kick_half_dt); break;
+    case RollingModel::epsd2: compute_forces_rolling<RollingModel::epsd2>(model, s, update_history, kick_half_dt); break;
+  }
+  s.forces_valid = true;
 }
 
 }  // namespace
 
 void compute_forces(const Model& model, State& s, bool update_history) {
-  if (s.neighbor.dirty) rebuild_neighbors(model, s);
-  switch (model.law.rolling) {
-    case RollingModel::none: compute_forces_rolling<RollingModel::none>(model, s, update_history); break;
-    case RollingModel::cdt: compute_forces_rolling<RollingModel::cdt>(model, s, update_history); break;
-    case RollingModel::epsd2: compute_forces_rolling<RollingModel::epsd2>(model, s, update_history); break;
-  }
-  s.forces_valid = true;
+  compute_forces_then_kick(model, s, update_history, 0.0);
 }
+
+void compute_forces_and_kick(const Model& model, State& s) { compute_forces_then_kick(model, s, true, 0.5 * model.dt); }
 
 }  // namespace grancal

@@ -62,6 +62,9 @@ void relist(const Model& model, State& s, const std::vector<int>& old_slot, doub
   nb.grid.bin(p.x);
   build_pair_list(p, nb.grid, model.neighbor.skin, nb.carry, old_slot, s.pairs);
   nb.x_at_build = p.x;
+  nb.single_type = p.empty() ? -1 : p.type[0];
+  for (int t : p.type)
+    if (t != nb.single_type) { nb.single_type = -1; break; }
   nb.max_displacement2 = 0.0;
   nb.dirty = false;
   ++nb.builds;

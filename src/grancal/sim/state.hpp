@@ -42,6 +42,9 @@ struct NeighborState {
   // estimated at the build `work_build`.
   std::vector<double> work;
   std::int64_t work_build = -1;
+  // The particles' type when they all have one (most beds), found at each build; -1 if not.
+  // Their pairs then share one set of constants, which the force loop need not gather.
+  int single_type = -1;
 };
 
 // A particle's contact with a mesh wall. Mesh contacts are matched from step to step by
@@ -70,6 +73,16 @@ struct GhostLoad {
   Vec3 f, t;
 };
 
+// A particle-wall contact queued in a thread's wall batch: whose it is, where its history
+// lives, and what the wall's load needs (the contact point, the wall's reference point and
+// axis).
+struct WallLane {
+  int i = 0;
+  int wall = 0;
+  PairHistory* history = nullptr;
+  Vec3 contact, ref, axis;
+};
+
 // Per-thread work space of the force loop. A thread writes the forces of its own range of
 // particles directly and queues what it owes to other ranges as ghost loads.
 struct ThreadScratch {
@@ -81,6 +94,14 @@ struct ThreadScratch {
   ThreadScratch& operator=(ThreadScratch&&) = default;
   std::unique_ptr<contact::PairBatch> batch = std::make_unique<contact::PairBatch>();
   int batch_k[contact::batch_capacity], batch_i[contact::batch_capacity];
+  // the pair constants that fill every lane of `batch` when all particles share one type
+  // (sim/forces.cpp); not valid after a batch of mixed types
+  PairConstants batch_constants;
+  bool batch_constants_valid = false;
+  // contacts with the plane and cylinder walls, queued for the batched law
+  std::unique_ptr<contact::PairBatch> wall_batch = std::make_unique<contact::PairBatch>();
+  WallLane wall_lanes[contact::batch_capacity];
+  int wall_count = 0;
   std::vector<GhostLoad> ghosts;
   std::vector<WallLoad> walls;
   mesh::ContactBuffer mesh_contacts;

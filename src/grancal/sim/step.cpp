@@ -16,8 +16,7 @@ void step(const Model& model, State& s) {
   const double half_skin = 0.5 * model.neighbor.skin;
   if (s.neighbor.dirty || model.neighbor.rebuild_every_step || d2 > half_skin * half_skin)
     rebuild_neighbors(model, s);
-  compute_forces(model, s);
-  verlet_kick(s.particles, dt, s.neighbor.work);
+  compute_forces_and_kick(model, s);
   ++s.step;
   if (s.step % 1000 == 0) check_health(s);
 }

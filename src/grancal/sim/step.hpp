@@ -19,6 +19,9 @@ void remove_particles(const Model& model, State& state, const std::vector<std::u
 // update_history false (the set-up evaluation before a first step, as LIGGGHTS's setup
 // pass) the contact histories are read but not advanced.
 void compute_forces(const Model& model, State& state, bool update_history = true);
+// compute_forces, then the second half-kick of velocity Verlet (integrate/verlet.hpp) with
+// the new forces, each thread on its own particles: what step() does after the drift.
+void compute_forces_and_kick(const Model& model, State& state);
 // Throws grancal::Error naming the particle id, step and time if any position or velocity is
 // not finite.
 void check_health(const State& state);

@@ -125,7 +125,73 @@ void expect_batch_equals_scalar(unsigned seed) {
   }
 }
 
+// Particle-wall contacts (Wall = true): the same random lanes, with j taken as a wall
+// moving at v_j and turning at w_j (R* = R_i, m* = m_i, c_j = 0), the normal and overlap
+// given as the wall's geometry gives them, and the rolling spin relative to the wall or not.
+template <RollingModel R, bool Limit>
+void expect_wall_batch_equals_scalar(unsigned seed, bool rolling_relative) {
+  constexpr double dt = 1e-6;
+  const std::vector<Lane> lanes = random_lanes(batch_capacity, seed);
+  PairBatch b;
+  std::vector<Kinematics> ks;
+  for (int a = 0; a < batch_capacity; ++a) {
+    const Lane& l = lanes[a];
+    const Vec3 dx = l.xi - l.xj;
+    Kinematics k;
+    k.en = dx * (1.0 / norm(dx));
+    k.delta = 1e-2 * l.ri * (0.05 + 0.95 * std::abs(std::sin(a + 1.0)));
+    k.r_star = l.ri;
+    k.m_star = l.mi;
+    k.c_i = l.ri - 0.5 * k.delta;
+    k.c_j = 0.0;
+    k.vr = l.vi - l.vj;
+    k.w_lever = l.wi * k.c_i;
+    k.wr = rolling_relative ? l.wi - l.wj : l.wi;
+    ks.push_back(k);
+    const Vec3 wj = rolling_relative ? l.wj : Vec3{};
+    b.dx[a] = k.en.x; b.dy[a] = k.en.y; b.dz[a] = k.en.z;
+    b.delta[a] = k.delta;
+    b.vx[a] = k.vr.x; b.vy[a] = k.vr.y; b.vz[a] = k.vr.z;
+    b.wix[a] = l.wi.x; b.wiy[a] = l.wi.y; b.wiz[a] = l.wi.z;
+    b.wjx[a] = wj.x; b.wjy[a] = wj.y; b.wjz[a] = wj.z;
+    b.ri[a] = l.ri; b.mi[a] = l.mi;
+    b.rj[a] = 0.0; b.mj[a] = 0.0;  // not read by the wall law
+    b.y_star[a] = l.c.y_star; b.g_star[a] = l.c.g_star; b.damp_n[a] = l.c.damp_n;
+    b.damp_t[a] = l.c.damp_t; b.mu[a] = l.c.mu; b.mu_r[a] = l.c.mu_r;
+    b.sx[a] = l.h.shear.x; b.sy[a] = l.h.shear.y; b.sz[a] = l.h.shear.z;
+    b.rx[a] = l.h.roll.x; b.ry[a] = l.h.roll.y; b.rz[a] = l.h.roll.z;
+  }
+  hertz_mindlin_batch<R, Limit, true>(b, batch_capacity, dt);
+  int sliding = 0;
+  for (int a = 0; a < batch_capacity; ++a) {
+    const Lane& l = lanes[a];
+    PairHistory h = l.h;
+    const Result r = hertz_mindlin<R, Limit>(l.c, ks[a], dt, h);
+    const Vec3 ft = r.force_i - ks[a].en * r.fn;
+    const double ft_cap = l.c.mu * std::abs(r.fn);
+    if (std::abs(norm(ft) - ft_cap) < 1e-9 * (ft_cap + 1e-30)) ++sliding;
+    auto expect_vec = [&](const Vec3& got, const Vec3& want, const char* what) {
+      EXPECT_LT(norm(got - want) / (norm(want) + 1e-300), 1e-12) << what << " lane " << a;
+    };
+    expect_vec({b.fx[a], b.fy[a], b.fz[a]}, r.force_i, "force");
+    expect_vec({b.tix[a], b.tiy[a], b.tiz[a]}, r.torque_i, "torque_i");
+    expect_vec({b.tjx[a], b.tjy[a], b.tjz[a]}, r.torque_j, "torque_j (the rolling couple's reaction)");
+    expect_vec({b.sx[a], b.sy[a], b.sz[a]}, h.shear, "shear history");
+    if constexpr (R == RollingModel::epsd2) expect_vec({b.rx[a], b.ry[a], b.rz[a]}, h.roll, "rolling history");
+  }
+  EXPECT_GT(sliding, 4);
+  EXPECT_LT(sliding, batch_capacity - 4);
+}
+
 }  // namespace
+
+TEST(HertzMindlinBatch, WallContactsEqualScalarLaw) {
+  expect_wall_batch_equals_scalar<RollingModel::epsd2, false>(11u, false);
+  expect_wall_batch_equals_scalar<RollingModel::epsd2, false>(12u, true);
+  expect_wall_batch_equals_scalar<RollingModel::epsd2, true>(13u, false);
+  expect_wall_batch_equals_scalar<RollingModel::cdt, false>(14u, true);
+  expect_wall_batch_equals_scalar<RollingModel::none, false>(15u, false);
+}
 
 TEST(HertzMindlinBatch, Epsd2EqualsScalarLaw) {
   for (unsigned seed : {1u, 2u, 3u}) expect_batch_equals_scalar<RollingModel::epsd2, false>(seed);
