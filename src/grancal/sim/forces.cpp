@@ -391,10 +391,12 @@ void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range&
 // [0, i)), from the list as built: its list entries (detection), those that touch (gather,
 // law, scatter), a wall candidate's wall tests, its integration, in units of one list
 // entry's detection: per contact and per particle from the shares of a profile of the dense
-// sugar bed on one thread, per wall candidate from the two threads' measured times on it
-// (15 left the lower range 3 % slower, 25 the upper one 10 %; docs/PERFORMANCE.md).
+// sugar bed on one thread; per wall candidate from the two threads' rates on the flowing
+// sugar bed (with the walls through the batched law, 6 ran 1.12x faster than the 18 of the
+// scalar walls, 3 no faster than 6; docs/PERFORMANCE.md); a mesh query (scalar) as 18 did.
 void estimate_work(const Model& model, State& s) {
-  constexpr double per_entry = 1.0, per_contact = 1.6, per_wall_candidate = 18.0, per_particle = 1.7;
+  constexpr double per_entry = 1.0, per_contact = 1.6, per_wall_candidate = 6.0, per_particle = 1.7,
+                   per_mesh_particle = 18.0;
   const PairList& list = s.pairs;
   const int n = s.particles.size();
   std::vector<double>& work = s.neighbor.work;
@@ -406,7 +408,7 @@ void estimate_work(const Model& model, State& s) {
   }
   for (int i : s.neighbor.wall_candidates) work[static_cast<std::size_t>(i) + 1] += per_wall_candidate;
   if (!model.meshes.empty())  // the mesh queries: like a wall candidate, for every particle
-    for (int i = 0; i < n; ++i) work[static_cast<std::size_t>(i) + 1] += per_wall_candidate;
+    for (int i = 0; i < n; ++i) work[static_cast<std::size_t>(i) + 1] += per_mesh_particle;
   for (int i = 0; i < n; ++i) work[static_cast<std::size_t>(i) + 1] += work[static_cast<std::size_t>(i)];
   s.neighbor.work_build = s.neighbor.builds;
 }
