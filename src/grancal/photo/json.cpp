@@ -13,7 +13,9 @@ nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : 
 }  // namespace
 
 nlohmann::json to_json(const Stat& s) {
-  return {{"mean", number(s.mean)}, {"std", number(s.std)}, {"stderr", number(s.stderr_mean)}, {"frames", s.frames}};
+  nlohmann::json j = {{"mean", number(s.mean)}, {"std", number(s.std)}, {"stderr", number(s.stderr_mean)}, {"frames", s.frames}};
+  if (s.time_series) j["cycles"] = s.cycles;  // video frames: the swings their standard error counts
+  return j;
 }
 
 nlohmann::json to_json(const FrameResult& r) {

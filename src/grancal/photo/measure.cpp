@@ -71,14 +71,20 @@ PhotoMeasurement measure_photo(const cv::Mat& bgr, const PhotoSettings& s) {
   return m;
 }
 
-Stat stat_of(const std::vector<double>& values) {
+// Photos: independent, block averaging (std / sqrt(n) when they are). Video frames: a time
+// series of a bed that may slump, the run's own statistic (analysis::window_stats: the larger
+// of block averaging's error and that of the series' complete swings; below 2 swings, the
+// std), so that a clip of one or two avalanches does not claim the precision of many.
+Stat stat_of(const std::vector<double>& values, bool time_series) {
   Stat s;
   if (values.empty()) return s;
-  const analysis::SeriesStats b = analysis::block_average(values);
+  const analysis::SeriesStats b = time_series ? analysis::window_stats(values) : analysis::block_average(values);
   s.mean = b.mean;
   s.std = b.std;
   s.stderr_mean = b.stderr_mean;
   s.frames = b.samples;
+  s.cycles = b.cycles;
+  s.time_series = time_series;
   return s;
 }
 
@@ -135,12 +141,13 @@ PhotoSeries measure_photos(const std::vector<std::filesystem::path>& stills, con
       why += fmt::format("\n  {}{}: {}", r.source, r.frame >= 0 ? fmt::format(" frame {}", r.frame) : std::string(), r.skipped);
     throw Error(fmt::format("no frame of {} gave a surface:{}", out.frames.size(), why));
   }
-  out.angle = stat_of(angle);
-  out.chord = stat_of(chord);
-  out.upper = stat_of(upper);
-  out.lower = stat_of(lower);
-  out.curvature_normalized = stat_of(curvature);
-  out.fill = stat_of(fill);
+  const bool time_series = !video.empty();  // a video's frames (after any stills) are in time order
+  out.angle = stat_of(angle, time_series);
+  out.chord = stat_of(chord, time_series);
+  out.upper = stat_of(upper, time_series);
+  out.lower = stat_of(lower, time_series);
+  out.curvature_normalized = stat_of(curvature, time_series);
+  out.fill = stat_of(fill, time_series);
   return out;
 }
 

@@ -6,8 +6,10 @@
 //   analysis::chord_angle_deg (GranuDrum's chord at +-D/10).
 // A series measures every frame; a frame that fails (no circle, no bed, no surface) is kept
 // as skipped with its reason and never enters the means. Statistics of the measured frames:
-// mean and sample std, and the standard error of the mean by block averaging
-// (analysis::block_average; independent photos: std / sqrt(n)).
+// mean and sample std, and the standard error of the mean: for photos by block averaging
+// (analysis::block_average; independent photos: std / sqrt(n)); for a video's frames as for
+// a run's angle series (analysis::window_stats: also from the swings of a slumping bed, and
+// the std below 2 complete swings).
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -60,6 +62,8 @@ struct FrameResult {
 struct Stat {
   double mean = NAN, std = NAN, stderr_mean = NAN;
   std::size_t frames = 0;
+  bool time_series = false;  // video frames: stderr_mean from analysis::window_stats
+  std::size_t cycles = 0;    // video frames: complete swings of the series (window_stats)
 };
 
 struct PhotoSeries {
@@ -68,7 +72,8 @@ struct PhotoSeries {
   std::size_t measured() const { return angle.frames; }
 };
 
-Stat stat_of(const std::vector<double>& values);
+// The statistics of measured values: time_series for a video's frames (see above).
+Stat stat_of(const std::vector<double>& values, bool time_series = false);
 
 // Measures the stills (already expanded) and then the video's frames. A still that cannot be
 // read (not an image, a truncated JPEG) is a skipped frame like one without a surface.

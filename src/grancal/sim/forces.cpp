@@ -4,7 +4,10 @@
 // its own range directly, and queues what it owes to particles of other ranges (pairs
 // across a range boundary); each thread then adds what the others owe to its range. No two
 // threads write one particle, and no full-size buffer per thread is needed. Results differ
-// between thread counts only by summation order (round-off).
+// between thread counts only by summation order (round-off). Pair contacts and the plane
+// and cylinder walls' contacts go through the batched SIMD law (contact/hertz_mindlin_batch.hpp);
+// mesh contacts through the scalar one. In a step, each thread then gives its own slots the
+// second half-kick of velocity Verlet (compute_forces_and_kick).
 #include <omp.h>
 
 #include <algorithm>
@@ -350,7 +353,10 @@ template <RollingModel R, bool Limit, bool Single>
 
 // Every pair owned by the particles of the range. The arrays are read through local
 // pointers: the byte-wide stores to `touching` may alias anything, and would otherwise make
-// the compiler reload every vector's data pointer and x_i on each list entry.
+// the compiler reload every vector's data pointer and x_i on each list entry. (An AVX-512
+// form of this scan, 8 entries at a time with gathered partners and compressed stores, gave
+// the same forces to the bit but ran at 0.66x on the flowing sugar bed: the gathers cost
+// more than the scalar loads they replace; docs/PERFORMANCE.md.)
 template <RollingModel R, bool Limit, bool Single>
 void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range& own, bool update_history) {
   PairList& list = s.pairs;

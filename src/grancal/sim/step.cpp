@@ -16,7 +16,7 @@ void step(const Model& model, State& s) {
   const double half_skin = 0.5 * model.neighbor.skin;
   if (s.neighbor.dirty || model.neighbor.rebuild_every_step || d2 > half_skin * half_skin)
     rebuild_neighbors(model, s);
-  compute_forces_and_kick(model, s);
+  compute_forces_and_kick(model, s);  // forces, then the second half-kick on each thread's own slots
   ++s.step;
   if (s.step % 1000 == 0) check_health(s);
 }

@@ -98,6 +98,29 @@ TEST(Series, VideoFrames) {
   }
 }
 
+// A video's frames are a time series: a clip of a slumping bed (the angle rising and
+// collapsing twice in 12 frames: one complete swing) gets the run's statistic, whose error
+// is then the std, where the same values as independent photos get block averaging's
+// std / sqrt(n); a clip of many swings gets a small error again.
+TEST(Series, VideoFramesAreATimeSeries) {
+  const std::vector<double> slump = {40, 42, 44, 46, 48, 41, 40, 42, 44, 46, 48, 41};
+  const Stat photos = stat_of(slump, false), video = stat_of(slump, true);
+  EXPECT_NEAR(photos.mean, video.mean, 1e-12);
+  EXPECT_NEAR(video.std, photos.std, 1e-12);
+  EXPECT_LT(video.cycles, 2u);
+  EXPECT_NEAR(video.stderr_mean, video.std, 1e-12);       // one swing: known no better than its std
+  EXPECT_LT(photos.stderr_mean, 0.5 * video.stderr_mean);  // std / sqrt(12) as independent photos
+  EXPECT_TRUE(video.time_series);
+  EXPECT_FALSE(photos.time_series);
+  std::vector<double> many;
+  for (int k = 0; k < 20; ++k) many.insert(many.end(), slump.begin(), slump.begin() + 6);
+  const Stat long_clip = stat_of(many, true);
+  EXPECT_GE(long_clip.cycles, 15u);
+  EXPECT_LT(long_clip.stderr_mean, 0.2 * long_clip.std);
+  EXPECT_EQ(to_json(video)["cycles"], video.cycles);
+  EXPECT_FALSE(to_json(photos).contains("cycles"));
+}
+
 // Frames that fail are skipped with their reason and never averaged in: an empty drum, a
 // full drum, a picture without a drum, a file that is not an image.
 TEST(Series, FailingFramesAreSkippedWithTheirReason) {
