@@ -58,6 +58,21 @@ std::vector<Lane> random_lanes(int n, unsigned seed) {
   return lanes;
 }
 
+// Lane a of the batch against the scalar law's result and history: round-off, relative to
+// the size of each quantity, 1e-12 (double precision, a few dozen operations, fused
+// multiply-adds taken differently).
+template <RollingModel R>
+void expect_lane_equals(const PairBatch& b, int a, const Result& r, const PairHistory& h) {
+  auto expect_vec = [&](const Vec3& got, const Vec3& want, const char* what) {
+    EXPECT_LT(norm(got - want) / (norm(want) + 1e-300), 1e-12) << what << " lane " << a;
+  };
+  expect_vec({b.fx[a], b.fy[a], b.fz[a]}, r.force_i, "force");
+  expect_vec({b.tix[a], b.tiy[a], b.tiz[a]}, r.torque_i, "torque_i");
+  expect_vec({b.tjx[a], b.tjy[a], b.tjz[a]}, r.torque_j, "torque_j");
+  expect_vec({b.sx[a], b.sy[a], b.sz[a]}, h.shear, "shear history");
+  if constexpr (R == RollingModel::epsd2) expect_vec({b.rx[a], b.ry[a], b.rz[a]}, h.roll, "rolling history");
+}
+
 template <RollingModel R, bool Limit>
 void expect_batch_equals_scalar(unsigned seed) {
   constexpr double dt = 1e-6;
@@ -104,17 +119,7 @@ void expect_batch_equals_scalar(unsigned seed) {
     if constexpr (R == RollingModel::epsd2)
       if (std::abs(norm(h.roll) - l.c.mu_r * k.r_star * std::abs(r.fn)) < 1e-9 * norm(h.roll)) ++rolling_capped;
 
-    // round-off: relative to the size of each quantity, 1e-12 (double precision, a few
-    // dozen operations, fused multiply-adds taken differently)
-    auto expect_vec = [&](const Vec3& got, const Vec3& want, const char* what) {
-      const double scale = norm(want) + 1e-300;
-      EXPECT_LT(norm(got - want) / scale, 1e-12) << what << " lane " << a;
-    };
-    expect_vec({b.fx[a], b.fy[a], b.fz[a]}, r.force_i, "force");
-    expect_vec({b.tix[a], b.tiy[a], b.tiz[a]}, r.torque_i, "torque_i");
-    expect_vec({b.tjx[a], b.tjy[a], b.tjz[a]}, r.torque_j, "torque_j");
-    expect_vec({b.sx[a], b.sy[a], b.sz[a]}, h.shear, "shear history");
-    if constexpr (R == RollingModel::epsd2) expect_vec({b.rx[a], b.ry[a], b.rz[a]}, h.roll, "rolling history");
+    expect_lane_equals<R>(b, a, r, h);
   }
   // the random pairs must exercise both branches of the Coulomb cap (and of the rolling cap)
   EXPECT_GT(sliding, 4);
@@ -170,14 +175,7 @@ void expect_wall_batch_equals_scalar(unsigned seed, bool rolling_relative) {
     const Vec3 ft = r.force_i - ks[a].en * r.fn;
     const double ft_cap = l.c.mu * std::abs(r.fn);
     if (std::abs(norm(ft) - ft_cap) < 1e-9 * (ft_cap + 1e-30)) ++sliding;
-    auto expect_vec = [&](const Vec3& got, const Vec3& want, const char* what) {
-      EXPECT_LT(norm(got - want) / (norm(want) + 1e-300), 1e-12) << what << " lane " << a;
-    };
-    expect_vec({b.fx[a], b.fy[a], b.fz[a]}, r.force_i, "force");
-    expect_vec({b.tix[a], b.tiy[a], b.tiz[a]}, r.torque_i, "torque_i");
-    expect_vec({b.tjx[a], b.tjy[a], b.tjz[a]}, r.torque_j, "torque_j (the rolling couple's reaction)");
-    expect_vec({b.sx[a], b.sy[a], b.sz[a]}, h.shear, "shear history");
-    if constexpr (R == RollingModel::epsd2) expect_vec({b.rx[a], b.ry[a], b.rz[a]}, h.roll, "rolling history");
+    expect_lane_equals<R>(b, a, r, h);  // torque_j: the rolling couple's reaction on the wall
   }
   EXPECT_GT(sliding, 4);
   EXPECT_LT(sliding, batch_capacity - 4);
