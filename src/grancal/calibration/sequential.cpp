@@ -116,6 +116,11 @@ std::vector<double> SequentialDesign::place() {
   for (const MeasuredValue& m : post.measurements()) queries.push_back({m.condition, m.observable});
   std::vector<std::vector<double>> avoid;
   for (const auto& p : pending_) avoid.push_back(to_unit(p));
+  // A set already run is not proposed again: a drum set's runs are deterministic (the base
+  // case's seed, the same fill), so a second set there repeats the first to the bit.
+  std::vector<std::vector<double>> done;
+  for (const SimulatedValue& v : values_)
+    if (std::none_of(done.begin(), done.end(), [&](const auto& d) { return same_point(d, v.params); })) done.push_back(v.params);
   const double r2 = 2 * options_.spread_radius * options_.spread_radius;
   double best = -1;
   std::size_t best_node = 0;
@@ -124,6 +129,7 @@ std::vector<double> SequentialDesign::place() {
   for (std::size_t i = 0; i < post.nodes(); ++i) {
     if (!candidates[i]) continue;
     const std::vector<double> x = post.node(i);
+    if (std::any_of(done.begin(), done.end(), [&](const auto& d) { return same_point(d, x); })) continue;
     const SurrogatePrediction p = surrogate_.predict(x, queries);
     double gain = 0;
     for (std::size_t q = 0; q < queries.size(); ++q) {

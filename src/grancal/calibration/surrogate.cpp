@@ -88,12 +88,26 @@ void RegimeSurrogate::fit_classifier(std::uint64_t seed) {
     X.row(r) = input(v.params, v.condition).transpose();
     y(r) = v.slipping ? 1.0 : -1.0;
   }
+  Eigen::VectorXd range = X.colwise().maxCoeff() - X.colwise().minCoeff();
+  for (Eigen::Index k = 0; k < range.size(); ++k) if (!(range(k) > 0)) range(k) = 1.0;
+  // The linear trend: least squares of the labels on (1, inputs scaled to the unit cube),
+  // with a small ridge on the slopes so that an input the runs do not vary stays harmless.
+  trend_offset_ = X.colwise().minCoeff().transpose();
+  trend_scale_ = range.transpose();
+  Eigen::MatrixXd A(n, dims_ + 2);
+  for (Eigen::Index r = 0; r < n; ++r) {
+    A(r, 0) = 1.0;
+    A.row(r).tail(dims_ + 1) = (X.row(r).transpose() - trend_offset_).cwiseQuotient(trend_scale_).transpose();
+  }
+  Eigen::MatrixXd normal = A.transpose() * A;
+  normal.diagonal().tail(dims_ + 1).array() += 1e-3 * static_cast<double>(n);
+  trend_ = normal.ldlt().solve(A.transpose() * y);
+  const Eigen::VectorXd residual = y - A * trend_;
   // Isotropic length (the same share of every input's range), chosen from a few by the
   // marginal likelihood: with ARD the labels are "explained" by whichever input happens to
   // separate the few runs (a length of 0.02 in rolling friction for a step in sliding friction).
-  Eigen::VectorXd range = X.colwise().maxCoeff() - X.colwise().minCoeff();
-  for (Eigen::Index k = 0; k < range.size(); ++k) if (!(range(k) > 0)) range(k) = 1.0;
-  const double var = std::max(0.1, (y.array() - y.mean()).square().sum() / static_cast<double>(std::max<Eigen::Index>(1, n - 1)));
+  const double var = std::max(0.1, (residual.array() - residual.mean()).square().sum() /
+                                       static_cast<double>(std::max<Eigen::Index>(1, n - 1)));
   double best = -std::numeric_limits<double>::infinity();
   for (double share : {0.1, 0.15, 0.2, 0.3, 0.45, 0.7}) {
     GpHyperparameters h;
@@ -101,7 +115,7 @@ void RegimeSurrogate::fit_classifier(std::uint64_t seed) {
     h.signal_variance = var;
     h.noise_variance = 0.01 * var;
     GaussianProcess gp(branch_options(seed + 101));
-    gp.fit(X, y, Eigen::VectorXd::Zero(n), h);
+    gp.fit(X, residual, Eigen::VectorXd::Zero(n), h);
     if (gp.log_marginal_likelihood() > best) best = gp.log_marginal_likelihood(), classifier_ = gp;
   }
 }
@@ -139,10 +153,14 @@ void RegimeSurrogate::fit(const std::vector<SimulatedValue>& values, int observa
   }
 }
 
+double RegimeSurrogate::classifier_trend(const Eigen::VectorXd& x) const {
+  return trend_(0) + trend_.tail(dims_ + 1).dot((x - trend_offset_).cwiseQuotient(trend_scale_));
+}
+
 double RegimeSurrogate::slip_probability(const Eigen::VectorXd& x) const {
   if (!has_classifier_) return constant_slip_;
   const GpPrediction p = classifier_.predict(x);
-  return normal_cdf(p.mean / std::sqrt(p.variance + classifier_.hyperparameters().noise_variance + 1e-12));
+  return normal_cdf((classifier_trend(x) + p.mean) / std::sqrt(p.variance + classifier_.hyperparameters().noise_variance + 1e-12));
 }
 
 BranchPrediction RegimeSurrogate::predict_branches(const std::vector<double>& params, const std::vector<Query>& queries) const {
@@ -228,8 +246,10 @@ std::vector<LooSummary> RegimeSurrogate::leave_one_out() const {
   std::vector<double> p_loo(values_.size(), constant_slip_);
   if (has_classifier_) {
     const std::vector<GpPrediction> c = classifier_.leave_group_out(groups(classifier_members_));
-    for (std::size_t r = 0; r < classifier_members_.size(); ++r)
-      p_loo[classifier_members_[r]] = normal_cdf(c[r].mean / std::sqrt(c[r].variance + 1e-12));
+    for (std::size_t r = 0; r < classifier_members_.size(); ++r) {  // the trend as fitted to all runs
+      const SimulatedValue& v = values_[classifier_members_[r]];
+      p_loo[classifier_members_[r]] = normal_cdf((classifier_trend(input(v.params, v.condition)) + c[r].mean) / std::sqrt(c[r].variance + 1e-12));
+    }
   }
   // the classifier's verdict for a value of another observable: that of the same run and condition
   for (std::size_t i = 0; i < values_.size(); ++i)

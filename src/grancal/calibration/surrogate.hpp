@@ -7,8 +7,14 @@
 //   - a classifier of "slipping" runs: a GP on the labels +1 (slipping) / -1 over
 //     (parameters, condition), read as p = Phi(m / sqrt(v + s_n^2)) (least-squares
 //     classification, Rasmussen & Williams 2006 section 6.5, with the probit link); its
-//     kernel is isotropic in the inputs' ranges (one length, chosen from a few by the marginal
-//     likelihood), signal variance the labels' variance, noise 1 % of it;
+//     mean is a linear trend in the inputs, fitted to the labels by least squares, and the GP
+//     models the labels' residuals about it (R&W section 2.7, explicit basis functions, here
+//     with the trend's coefficients fixed at their least-squares values): far from every run
+//     the latent follows the trend, so the parts of the box that lie on the rolling side of
+//     the runs are read as rolling, not as even odds (a zero-mean GP reverts there to the
+//     labels' mean, p ~ 0.45, and the slipping branch then "explains" a low angle anywhere);
+//     its kernel is isotropic in the inputs' ranges (one length, chosen from a few by the
+//     marginal likelihood), signal variance the residuals' variance, noise 1 % of it;
 //   - per observable, one GP through the non-slipping runs and one through the slipping runs
 //     (Matern 5/2 ARD over (parameters, condition), learned nugget);
 //   - their mixture at a query: mean p m_s + (1 - p) m_n; covariance over the queries of one
@@ -101,6 +107,7 @@ class RegimeSurrogate {
   void fit_branch(Branch& b, int observable, bool slipping, std::uint64_t seed);
   void fit_classifier(std::uint64_t seed);
   double slip_probability(const Eigen::VectorXd& x) const;
+  double classifier_trend(const Eigen::VectorXd& x) const;  // the latent's linear mean at x
   Eigen::VectorXd input(const std::vector<double>& params, double condition) const;
 
   int dims_ = 0;
@@ -108,7 +115,9 @@ class RegimeSurrogate {
   std::vector<Model> models_;
   bool has_classifier_ = false;
   double constant_slip_ = 0;  // all runs of one regime: 0 or 1
-  GaussianProcess classifier_;
+  GaussianProcess classifier_;                  // on the labels' residuals about the trend
+  Eigen::VectorXd trend_;                       // intercept, then one slope per input (unit-scaled)
+  Eigen::VectorXd trend_offset_, trend_scale_;  // the inputs' unit scaling: (x - offset) / scale
   std::vector<std::size_t> classifier_members_;  // indices into values_ (observable 0)
   int slipping_runs_ = 0;
 };

@@ -62,6 +62,7 @@ struct TwinResult {
   std::vector<double> oracle_widths;
   double credibility = 1;
   int sets = 0;
+  int repeated = 0;  // sets proposed at the point of an earlier one
   std::string stop;
   nlohmann::json identifiability;
   std::pair<double, double> interval_mu_r, interval_mu;
@@ -82,9 +83,13 @@ TwinResult run_twin(double mu_r, double mu, std::uint64_t seed) {
   SequentialDesign design(problem, options);
   int run = 0;
   // two sets in flight, finished oldest first, as two workers would
-  std::vector<std::vector<double>> running;
+  std::vector<std::vector<double>> running, proposed;
   while (!design.done()) {
-    while (auto x = design.next()) running.push_back(*x);
+    while (auto x = design.next()) {
+      r.repeated += static_cast<int>(std::count(proposed.begin(), proposed.end(), *x) > 0);
+      proposed.push_back(*x);
+      running.push_back(*x);
+    }
     if (running.empty()) break;
     std::vector<SimulatedValue> values;
     for (double rpm : speeds) values.push_back(simulate(running.front(), rpm, run_noise, rng, ++run));
@@ -105,6 +110,8 @@ TwinResult run_twin(double mu_r, double mu, std::uint64_t seed) {
 void expect_truth_inside(const TwinResult& r, const char* what) {
   EXPECT_LT(r.credibility, 0.95) << what << ": the truth lies outside the 95 % region";
   EXPECT_LE(r.sets, 30) << what;
+  // a set's runs are deterministic in a drum campaign: a second set at one point adds nothing
+  EXPECT_EQ(r.repeated, 0) << what << ": sets proposed at the point of an earlier set";
   EXPECT_FALSE(r.stop.empty()) << what;
   std::printf("[twin] %s: credibility of the truth %.3f after %d sets (%s); 95 %%: mu_r %.3f-%.3f, mu %.3f-%.3f "
               "(a perfect surrogate: widths %.3f, %.3f)\n  %s\n", what, r.credibility, r.sets, r.stop.c_str(),

@@ -60,6 +60,29 @@ TEST(RegimeSurrogate, KeepsTheSlippingStep) {
   }
 }
 
+// Runs placed as a sequential design places them for a truth in the slipping corner: all
+// near the onset, none at high sliding friction. Far from every run on the rolling side the
+// classifier follows the labels' linear trend and reads rolling; a zero-mean classifier would
+// revert there to the labels' mean (p = 0.59 here) and let the slipping branch's angle
+// explain a low measured angle across most of the box (the quick drum's real twin, 2026-12-21).
+TEST(RegimeSurrogate, FarOnTheRollingSideOfTheRunsReadsRolling) {
+  std::vector<SimulatedValue> runs;
+  int run = 0;
+  Random rng(3);
+  for (double mu_r : {0.0, 0.2, 0.4})
+    for (double mu : {0.1, 0.15, 0.2, 0.25, 0.3, 0.35}) runs.push_back(simulate({mu_r, mu}, 30, 0.3, rng, ++run));
+  RegimeSurrogate s;
+  s.fit(runs, 1);
+  ASSERT_GT(s.slipping_runs(), 3);
+  ASSERT_LT(s.slipping_runs(), static_cast<int>(runs.size()));
+  for (const std::vector<double>& far : {std::vector<double>{0.9, 0.8}, {0.5, 0.9}, {0.2, 0.8}}) {
+    const SurrogatePrediction p = s.predict(far, {{30, 0}});
+    EXPECT_LT(p.slipping(0), 0.05) << "mu_r " << far[0] << " mu " << far[1];
+  }
+  // and in the corner itself, below the onset, slipping
+  EXPECT_GT(s.predict({0.1, 0.1}, {{30, 0}}).slipping(0), 0.9);
+}
+
 // Leave-one-out through the whole mixture has calibrated error bars: of 60 values, the share
 // within 1.96 sd lies in [0.85, 1] (binomial 95 % range for p = 0.95 and n = 60 is 0.88-1.0,
 // widened for the classifier's mistakes at the onset), within 1 sd in [0.5, 0.95].
