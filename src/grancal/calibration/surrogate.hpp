@@ -12,7 +12,7 @@
 //     with the trend's coefficients fixed at their least-squares values): far from every run
 //     the latent follows the trend, so the parts of the box that lie on the rolling side of
 //     the runs are read as rolling, not as even odds (a zero-mean GP reverts there to the
-//     labels' mean, p ~ 0.45, and the slipping branch then "explains" a low angle anywhere);
+//     labels' mean, p about 0.45-0.6, and the slipping branch then "explains" a low angle anywhere);
 //     its kernel is isotropic in the inputs' ranges (one length, chosen from a few by the
 //     marginal likelihood), signal variance the residuals' variance, noise 1 % of it;
 //   - per observable, one GP through the non-slipping runs and one through the slipping runs
