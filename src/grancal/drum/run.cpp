@@ -32,6 +32,7 @@
 #include "grancal/drum/settling.hpp"
 #include "grancal/drum/speed_ladder.hpp"
 #include "grancal/sim/checkpoint.hpp"
+#include "grancal/sim/rigid_turn.hpp"
 #include "grancal/sim/step.hpp"
 
 namespace grancal::drum {
@@ -397,6 +398,13 @@ class DrumRun {
 
   void start_rotation() {
     state_.time = 0.0;  // the rotation clock: the drum's motion starts at t = 0
+    if (setup_.start_tilt != 0.0) {
+      // the bed turned as the drum would have carried it, at rest (the turning meshes start
+      // at the same angle: drum/setup.cpp)
+      turn_rigidly(state_, setup_.center, setup_.axis, setup_.start_tilt);
+      log::info("rotation: the settled bed turned by {:.4g} deg about the drum axis before the drum starts (start tilt)",
+                setup_.spec.rotation.start_tilt_deg);
+    }
     state_.forces_valid = false;
     c_.next_series = c_.next_angle = c_.next_vtk = 0.0;
     stages_ = {RotationStage{}};
@@ -527,6 +535,7 @@ class DrumRun {
     j["froude"] = setup_.froude;
     j["critical_rpm"] = setup_.critical_rpm;
     j["drum_radius_m"] = setup_.drum_radius;
+    j["start_tilt_deg"] = setup_.spec.rotation.start_tilt_deg;
     return j;
   }
 

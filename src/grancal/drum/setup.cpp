@@ -113,6 +113,14 @@ std::int64_t particle_count(const spec::CaseSpec& c, const DrumSetup& s) {
   return count;
 }
 
+// The motion of a wall that turns with the drum: from rest at t = 0 at the bed's start tilt
+// (the bed is turned by it before the drum starts, drum/run.cpp), ramped to the speed.
+mesh::MeshMotion turning_motion(const spec::CaseSpec& c, const DrumSetup& s) {
+  mesh::MeshMotion m = mesh::rotation_rpm(s.center, s.axis, c.rotation.speed_rpm, s.ramp_time);
+  m.start_angle = s.start_tilt;
+  return m;
+}
+
 void add_analytic_walls(const spec::CaseSpec& c, DrumSetup& s) {
   const int wall = type_index(s, c.drum.wall_material, c.drum.where);
   const Spin turning{s.omega, s.ramp_time};
@@ -146,7 +154,7 @@ void add_analytic_walls(const spec::CaseSpec& c, DrumSetup& s) {
   for (auto& tri : soup)
     for (Vec3& v : tri) v += s.center;
   s.display_meshes.push_back(mesh::TriangleMesh::from_soup(soup));
-  s.display_motions.push_back(mesh::rotation_rpm(s.center, s.axis, c.rotation.speed_rpm, s.ramp_time));  // the side turns
+  s.display_motions.push_back(turning_motion(c, s));  // the side turns
 }
 
 void add_mesh_walls(const spec::CaseSpec& c, DrumSetup& s) {
@@ -182,14 +190,12 @@ void add_mesh_walls(const spec::CaseSpec& c, DrumSetup& s) {
                                             "its transform) lies entirely outside the drum; check its scale and translation",
                                             m.file.string(), box.lo.x, box.lo.y, box.lo.z, box.hi.x, box.hi.y, box.hi.z));
     s.display_meshes.push_back(tri);
-    s.display_motions.push_back(m.rotates_with_drum ? mesh::rotation_rpm(s.center, s.axis, c.rotation.speed_rpm, s.ramp_time)
-                                                    : mesh::static_motion());
+    s.display_motions.push_back(m.rotates_with_drum ? turning_motion(c, s) : mesh::static_motion());
     MeshWall w;
     w.name = m.name;
     w.type = type_index(s, m.material, m.where);
     w.query = std::make_shared<const mesh::MeshQuery>(tri, 2.0 * r_max);
-    w.motion = std::make_shared<const mesh::MeshMotion>(
-        m.rotates_with_drum ? mesh::rotation_rpm(s.center, s.axis, c.rotation.speed_rpm, s.ramp_time) : mesh::static_motion());
+    w.motion = std::make_shared<const mesh::MeshMotion>(m.rotates_with_drum ? turning_motion(c, s) : mesh::static_motion());
     if (m.rotates_with_drum) {
       s.rotating_walls.push_back(static_cast<int>(s.scene.meshes.size()));
       const double kink = mesh::side_facet_kinks(tri, s.axis).median_deg;
@@ -279,6 +285,7 @@ DrumSetup make_setup(const spec::CaseSpec& c, const Limits& limits) {
   s.drum_depth = c.drum.depth_m;
   s.omega = c.rotation.omega_rad_s();
   s.ramp_time = c.rotation.ramp_up_s;
+  s.start_tilt = c.rotation.start_tilt_deg * pi / 180.0;
   s.stage_rpm = c.rotation.stage_rpm();
   for (std::size_t k = 0; k < s.stage_rpm.size(); ++k)
     s.stage_cap_s.push_back(k == 0 ? c.rotation.run_time_s() : c.rotation.stage_time_s(s.stage_rpm[k], s.stage_rpm[k - 1]));

@@ -40,6 +40,9 @@ struct DrumSetup {
   double drum_radius = 0.0, drum_depth = 0.0;
   double omega = 0.0;              // [rad/s] at rotation.speed_rpm (the first stage)
   double ramp_time = 0.0;
+  // [rad] about +axis (the drum's sense of rotation): the settled bed is turned by it before
+  // the drum starts, and the turning meshes start at it (rotation.start_tilt_deg)
+  double start_tilt = 0.0;
   double rotation_time = 0.0;      // rotating phase length [s]: at most, the stage caps' sum
   // The speed ladder (drum/speed_ladder.hpp): rotation.speed_rpm then rotation.step_up_rpm,
   // and each stage's longest rotation (its run length, its ramp included). One entry: one speed.

@@ -163,6 +163,11 @@ struct RotationSpec {
   double revolutions = 0.0;
   double duration_s = 0.0;
   bool allow_supercritical = false;  // allow speed above the critical (centrifuging) speed
+  // The settled bed is turned rigidly about the drum axis by this angle [deg], in the drum's
+  // sense of rotation, before the drum starts (and the turning meshes with it): the bed
+  // starts near its angle instead of flat, and the drum need not turn it up to its first
+  // avalanche (drum/run.cpp). 0: the bed starts as it settled.
+  double start_tilt_deg = 0.0;
   Where where;
   Where where_speed;
   Where where_step_up;

@@ -43,6 +43,10 @@ RotationSpec read_rotation(TableReader& root) {
     r.duration_s = t.number("duration_s", positive);
   }
   r.allow_supercritical = t.boolean_or("allow_supercritical", false);
+  r.start_tilt_deg = t.number_or("start_tilt_deg", 0.0, non_negative);
+  if (!(r.start_tilt_deg < 90.0))
+    t.fail("start_tilt_deg", fmt::format("{} deg: the bed's start tilt must be below 90 deg (a number of degrees, e.g. 35, "
+                                         "a little below the expected angle of repose)", r.start_tilt_deg));
   t.finish();
   return r;
 }

@@ -162,6 +162,7 @@ void write_run(Writer& w, const CaseSpec& c) {
     w.key("duration_s", number(c.rotation.duration_s));
   }
   w.key("allow_supercritical", boolean(c.rotation.allow_supercritical));
+  w.key("start_tilt_deg", number(c.rotation.start_tilt_deg));
   w.table("timestep");
   if (c.timestep.rule == TimestepRule::explicit_dt) {
     w.key("dt_s", number(c.timestep.dt_s));

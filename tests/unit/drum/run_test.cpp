@@ -10,6 +10,8 @@
 #include <string>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "drum_test_util.hpp"
 #include "grancal/drum/run.hpp"
 #include "grancal/mesh/drum_mesh.hpp"
@@ -260,6 +262,48 @@ TEST(DrumRun, SettleOnlyThenFromBed) {
   RunOptions wrong = quiet_options(run_dir.path());
   wrong.from_bed = bed;
   EXPECT_THROW(run_drum(small_setup({"drum.depth_m=0.014"}), wrong), Error);
+}
+
+// The first angle sample of a run (angle.csv: time_s, angle_deg, ...) and its high side.
+std::pair<double, int> first_angle(const std::filesystem::path& run) {
+  std::istringstream in(file_text(run / "angle.csv"));
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::vector<std::string> cells, names;
+  for (auto [text, out] : {std::pair{header, &names}, std::pair{row, &cells}}) {
+    std::stringstream line(text);
+    for (std::string c; std::getline(line, c, ',');) out->push_back(c);
+  }
+  const auto col = [&](const std::string& n) { return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin()); };
+  return {std::stod(cells.at(col("angle_deg"))), std::stoi(cells.at(col("high_side")))};
+}
+
+// rotation.start_tilt_deg: the settled (flat) bed starts turned by the tilt, high on the side
+// the drum lifts. The first angle sample (at the rotation's first step) of the tilted bed,
+// signed positive when high on that side, reads the untilted bed's plus the tilt, within
+// 3 deg: the line fit's scatter on this small bed (about 7 surface points of 1 mm spheres;
+// the fit's central part is another stretch of the surface once it is tilted).
+TEST(DrumRun, AStartTiltStartsTheBedTurnedByIt) {
+  const DrumSetup s = small_setup();
+  TempDir bed_dir("tilt-bed"), flat_dir("tilt-0"), tilted_dir("tilt-30");
+  RunOptions settle = quiet_options(bed_dir.path());
+  settle.settle_only = true;
+  run_drum(s, settle);
+  for (auto [dir, tilt] : {std::pair{&flat_dir, 0}, std::pair{&tilted_dir, 30}}) {
+    RunOptions o = quiet_options(dir->path());
+    o.from_bed = bed_dir.path() / "settled_bed.bin";
+    run_drum(small_setup({"rotation.duration_s=0.02", fmt::format("rotation.start_tilt_deg={}", tilt)}), o);
+    EXPECT_EQ(read_json(dir->path() / "summary.json").at("start_tilt_deg").get<double>(), tilt);
+  }
+  // the drum turns positively about its axis, so the wall at -horizontal (horizontal = axis x
+  // up, analysis/drum_frame.hpp) moves up (axis x (axis x up) = -up): the lifted side is -u
+  const auto lifted = [](std::pair<double, int> a) { return -a.first * a.second; };
+  const auto flat = first_angle(flat_dir.path()), tilted = first_angle(tilted_dir.path());
+  EXPECT_LT(std::abs(flat.first), 8.0);
+  EXPECT_EQ(tilted.second, -1);
+  EXPECT_NEAR(lifted(tilted) - lifted(flat), 30.0, 3.0);
+  EXPECT_EQ(read_json(tilted_dir.path() / "summary.json").at("lost_particles").get<int>(), 0);
 }
 
 // Three revolutions at 50 rpm (3.6 s): every particle stays in the drum.

@@ -251,6 +251,34 @@ TEST(SpeedLadder, MeshWallsAndTheirDisplayContinueTheirAngleAtEachStep) {
   EXPECT_NEAR(rotating_model(s, starts).meshes[0].max_wall_speed / rotating_model(s).meshes[0].max_wall_speed, 120.0 / 50.0, 1e-12);
 }
 
+// rotation.start_tilt_deg: the meshes that turn with the drum start at the tilt, so that a
+// point of the bed turned by it sits where it sat on the mesh (the same overlap, the same
+// facet); the drum's display turns likewise. A tilt of 90 deg or more is refused.
+TEST(DrumSetup, StartTiltTurnsTheMeshesThatTurnWithTheDrum) {
+  testing::TempDir dir("tilt-mesh");
+  const std::string mesh_case = small_mesh_drum_case(dir.path());
+  const DrumSetup s = small_setup({"rotation.start_tilt_deg=35"}, mesh_case, (dir.path() / "m.toml").string());
+  const double tilt = 35.0 * pi / 180.0;
+  EXPECT_DOUBLE_EQ(s.start_tilt, tilt);
+  const mesh::MeshMotion& m = *s.scene.meshes[0].motion;
+  const Vec3 x = s.center + Vec3{0.0107, 0.002, -0.004};  // near the side
+  const Vec3 turned = s.center + rotate(x - s.center, s.axis, tilt);
+  EXPECT_LT(norm(mesh::body_to_world(m, 0.0).apply_inverse(turned) - x), 1e-15);
+  EXPECT_LT(norm(mesh::body_to_world(s.display_motions[0], 0.0).apply_inverse(turned) - x), 1e-15);
+  // at 50 rpm the drum then turns on from the tilt
+  EXPECT_NEAR(mesh::rotation_angle(m, 0.1), tilt + 2.0 * pi * 50.0 / 60.0 * 0.1, 1e-12);
+  // the resting model (filling, settling) keeps the mesh where it was loaded
+  EXPECT_EQ(mesh::rotation_angle(*resting_model(s).meshes[0].motion, 0.0), 0.0);
+  // analytic walls: the display mesh turns with the tilt too
+  const DrumSetup a = small_setup({"rotation.start_tilt_deg=35"});
+  EXPECT_DOUBLE_EQ(mesh::rotation_angle(a.display_motions[0], 0.0), tilt);
+  EXPECT_EQ(small_setup().start_tilt, 0.0);
+  expect_input_error([] { small_setup({}, replace_line(30, "duration_s = 0.3\nstart_tilt_deg = 90")); }, "tiny.toml", 31,
+                     "below 90 deg");
+  expect_input_error([] { small_setup({}, replace_line(30, "duration_s = 0.3\nstart_tilt_deg = -5")); }, "tiny.toml", 31,
+                     "start_tilt_deg");
+}
+
 // A drum written in millimetres but read as metres (scale 1000) cannot touch the bed.
 TEST(DrumSetup, MeshOutsideTheDrumRefused) {
   testing::TempDir dir("far-mesh");
