@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "drum_test_util.hpp"
+#include "grancal/analysis/flow_output.hpp"
 #include "grancal/drum/run.hpp"
 #include "grancal/mesh/drum_mesh.hpp"
 #include "grancal/mesh/stl.hpp"
@@ -264,19 +265,10 @@ TEST(DrumRun, SettleOnlyThenFromBed) {
   EXPECT_THROW(run_drum(small_setup({"drum.depth_m=0.014"}), wrong), Error);
 }
 
-// The first angle sample of a run (angle.csv: time_s, angle_deg, ...) and its high side.
+// The first angle sample of a run (its angle.csv) and its high side.
 std::pair<double, int> first_angle(const std::filesystem::path& run) {
-  std::istringstream in(file_text(run / "angle.csv"));
-  std::string header, row;
-  std::getline(in, header);
-  std::getline(in, row);
-  std::vector<std::string> cells, names;
-  for (auto [text, out] : {std::pair{header, &names}, std::pair{row, &cells}}) {
-    std::stringstream line(text);
-    for (std::string c; std::getline(line, c, ',');) out->push_back(c);
-  }
-  const auto col = [&](const std::string& n) { return static_cast<std::size_t>(std::find(names.begin(), names.end(), n) - names.begin()); };
-  return {std::stod(cells.at(col("angle_deg"))), std::stoi(cells.at(col("high_side")))};
+  const std::vector<analysis::FlowSample> series = analysis::read_flow_series(run / "angle.csv");
+  return {series.at(0).angle.angle_deg, series.at(0).angle.high_side};
 }
 
 // rotation.start_tilt_deg: the settled (flat) bed starts turned by the tilt, high on the side
