@@ -351,7 +351,8 @@ void add_analyze_command(CLI::App& app) {
   cmd->add_flag("--frames", opts->frames, "measure a run folder's VTK frames, not its angle series (angle.csv)");
   cmd->add_option("--front-layer", opts->front_layer,
                   "measure only the particles within this many diameters of the front end wall (-axis: the side "
-                  "snapshot.png and a camera through the front plate look from), to compare with `grancal photo`; "
+                  "snapshot.png and a camera through the front plate look from; a photo sees the grains' top over the "
+                  "whole depth, which a depth above the drum's length, e.g. 100, measures: docs/PHOTOS.md); "
                   "measures snapshots (a run folder's VTK frames); --png then draws that layer alone");
   cmd->callback([opts] { run_analyze(*opts); });
 }

@@ -12,7 +12,8 @@
 // nodes, located by linear interpolation between nodes. A one-particle cloud cannot reach
 // the threshold: one sphere adds at most (pi/6) d^3 / (h^2 L) to a node. A snapshot whose
 // phi_bulk is below min_bulk_fraction (all particles airborne) is an error. With
-// front_layer_diameters > 0 only the layer at the front end wall is used (what a photo sees).
+// front_layer_diameters > 0 only the layer at the front end wall is used (the layer at the plate;
+// a photo through the plate sees the top of the grains over the whole depth, docs/PHOTOS.md).
 #include <cstddef>
 #include <vector>
 
@@ -28,7 +29,7 @@ struct SurfaceSettings {
   double min_bulk_fraction = 0.1;  // a bed looser than this (a dilute cloud) is no bed: error
   // > 0: only the particles within this many mean diameters of the front end wall (-axis,
   // the side snapshot.png and a camera through the front plate look from), without the end
-  // wall exclusion: the layer a photo sees. 0: the whole depth less the exclusions.
+  // wall exclusion: the layer at the plate. 0: the whole depth less the exclusions.
   double front_layer_diameters = 0.0;
 };
 
