@@ -288,13 +288,28 @@ struct Range {
 // Out of line: inlined into pair_contacts' detection scan, its code would take the scan's
 // registers (g++ then reloads the array pointers and x_i from the stack on every entry).
 // Single: all particles have one type (NeighborState::single_type), so every lane has the
-// same pair constants: they fill the batch once, and the gather skips them.
-template <RollingModel R, bool Limit, bool Single>
-[[gnu::noinline]] void flush_batch(const Model& model, State& s, ThreadScratch& sc, int count, const Range& own, bool update_history) {
+// same pair constants: they fill the batch once, and the gather skips them. Uniform (with
+// Single): they also have one radius and one mass (NeighborState::uniform_radius), which
+// likewise fill the batch once.
+template <RollingModel R, bool Limit, bool Single, bool Uniform>
+[[gnu::noinline]] void flush_batch(const Model& model, State& s, ThreadScratch& sc, int count, const Range& own,
+                                   bool update_history) {
   if (count == 0) return;
   ParticleStore& p = s.particles;
   PairList& list = s.pairs;
   contact::PairBatch& b = *sc.batch;
+  if constexpr (Uniform) {
+    const double r = s.neighbor.uniform_radius, m = s.neighbor.uniform_mass;
+    if (!sc.batch_sizes_valid || sc.batch_radius != r || sc.batch_mass != m) {
+      for (double* v : {b.ri, b.rj}) std::fill_n(v, contact::batch_capacity, r);
+      for (double* v : {b.mi, b.mj}) std::fill_n(v, contact::batch_capacity, m);
+      sc.batch_radius = r;
+      sc.batch_mass = m;
+      sc.batch_sizes_valid = true;
+    }
+  } else {
+    sc.batch_sizes_valid = false;
+  }
   if constexpr (Single) {
     const PairConstants& c = model.pairs(s.neighbor.single_type, s.neighbor.single_type);
     const PairConstants& have = sc.batch_constants;
@@ -319,8 +334,10 @@ template <RollingModel R, bool Limit, bool Single>
     b.vx[a] = vr.x; b.vy[a] = vr.y; b.vz[a] = vr.z;
     b.wix[a] = p.w[i].x; b.wiy[a] = p.w[i].y; b.wiz[a] = p.w[i].z;
     b.wjx[a] = p.w[j].x; b.wjy[a] = p.w[j].y; b.wjz[a] = p.w[j].z;
-    b.ri[a] = p.radius[i]; b.rj[a] = p.radius[j];
-    b.mi[a] = p.mass[i]; b.mj[a] = p.mass[j];
+    if constexpr (!Uniform) {
+      b.ri[a] = p.radius[i]; b.rj[a] = p.radius[j];
+      b.mi[a] = p.mass[i]; b.mj[a] = p.mass[j];
+    }
     if constexpr (!Single) {
       const PairConstants& c = model.pairs(p.type[i], p.type[j]);
       b.y_star[a] = c.y_star; b.g_star[a] = c.g_star; b.damp_n[a] = c.damp_n;
@@ -357,7 +374,7 @@ template <RollingModel R, bool Limit, bool Single>
 // form of this scan, 8 entries at a time with gathered partners and compressed stores, gave
 // the same forces to the bit but ran at 0.66x on the flowing sugar bed: the gathers cost
 // more than the scalar loads they replace; docs/PERFORMANCE.md.)
-template <RollingModel R, bool Limit, bool Single>
+template <RollingModel R, bool Limit, bool Single, bool Uniform>
 void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range& own, bool update_history) {
   PairList& list = s.pairs;
   const Vec3* __restrict x = s.particles.x.data();
@@ -367,13 +384,15 @@ void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range&
   std::uint8_t* __restrict touching = list.touching.data();
   int* __restrict batch_k = sc.batch_k;
   int* __restrict batch_i = sc.batch_i;
+  const double uniform_rsum = Uniform ? 2.0 * s.neighbor.uniform_radius : 0.0;  // = R_i + R_j, to the bit
   int count = 0;
   for (int i = own.lo; i < own.hi; ++i) {
-    const double xi = x[i].x, yi = x[i].y, zi = x[i].z, ri = radius[i];
+    const double xi = x[i].x, yi = x[i].y, zi = x[i].z, ri = Uniform ? 0.0 : radius[i];
     for (int k = offset[i], end = offset[i + 1]; k < end; ++k) {
       const int j = partner[k];
       __builtin_prefetch(&list.history[static_cast<std::size_t>(k)]);
-      const double dx = xi - x[j].x, dy = yi - x[j].y, dz = zi - x[j].z, rsum = ri + radius[j];
+      const double rsum = Uniform ? uniform_rsum : ri + radius[j];
+      const double dx = xi - x[j].x, dy = yi - x[j].y, dz = zi - x[j].z;
       // whether the pair touches is as likely as not: no branch on it, only on the rare events
       const unsigned touch = dx * dx + dy * dy + dz * dz < rsum * rsum ? 1u : 0u;
       const unsigned ended = touching[k] & (touch ^ 1u);
@@ -385,12 +404,12 @@ void pair_contacts(const Model& model, State& s, ThreadScratch& sc, const Range&
         list.history[static_cast<std::size_t>(k)] = {};
       }
       if (count == contact::batch_capacity) [[unlikely]] {
-        flush_batch<R, Limit, Single>(model, s, sc, count, own, update_history);
+        flush_batch<R, Limit, Single, Uniform>(model, s, sc, count, own, update_history);
         count = 0;
       }
     }
   }
-  flush_batch<R, Limit, Single>(model, s, sc, count, own, update_history);
+  flush_batch<R, Limit, Single, Uniform>(model, s, sc, count, own, update_history);
 }
 
 // The estimated work of each particle's slot, as a prefix sum (work[i] = the work of slots
@@ -513,8 +532,12 @@ void compute_forces_with(const Model& model, State& s, bool update_history, doub
       p.f[i] = model.gravity * p.mass[i];
       p.t[i] = Vec3{};
     }
-    if (s.neighbor.single_type >= 0) pair_contacts<R, Limit, true>(model, s, sc, own, update_history);
-    else pair_contacts<R, Limit, false>(model, s, sc, own, update_history);
+    if (s.neighbor.single_type >= 0 && s.neighbor.uniform_radius > 0.0)
+      pair_contacts<R, Limit, true, true>(model, s, sc, own, update_history);
+    else if (s.neighbor.single_type >= 0)
+      pair_contacts<R, Limit, true, false>(model, s, sc, own, update_history);
+    else
+      pair_contacts<R, Limit, false, false>(model, s, sc, own, update_history);
     if (have_walls) {
       const std::vector<int>& cand = s.neighbor.wall_candidates;
       for (auto c = std::lower_bound(cand.begin(), cand.end(), own.lo); c != cand.end() && *c < own.hi; ++c) {

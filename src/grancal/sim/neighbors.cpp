@@ -65,6 +65,10 @@ void relist(const Model& model, State& s, const std::vector<int>& old_slot, doub
   nb.single_type = p.empty() ? -1 : p.type[0];
   for (int t : p.type)
     if (t != nb.single_type) { nb.single_type = -1; break; }
+  nb.uniform_radius = p.empty() ? -1.0 : p.radius[0];
+  nb.uniform_mass = p.empty() ? -1.0 : p.mass[0];
+  for (int i = 0; i < p.size() && nb.uniform_radius > 0.0; ++i)
+    if (p.radius[i] != nb.uniform_radius || p.mass[i] != nb.uniform_mass) nb.uniform_radius = nb.uniform_mass = -1.0;
   nb.max_displacement2 = 0.0;
   nb.dirty = false;
   ++nb.builds;

@@ -45,6 +45,10 @@ struct NeighborState {
   // The particles' type when they all have one (most beds), found at each build; -1 if not.
   // Their pairs then share one set of constants, which the force loop need not gather.
   int single_type = -1;
+  // The particles' radius and mass when they all have one of each (a monodisperse bed), found
+  // at each build; -1 if not. The force loop's contact distance is then one constant, and it
+  // need not gather the radii and masses.
+  double uniform_radius = -1.0, uniform_mass = -1.0;
 };
 
 // A particle's contact with a mesh wall. Mesh contacts are matched from step to step by
@@ -98,6 +102,9 @@ struct ThreadScratch {
   // (sim/forces.cpp); not valid after a batch of mixed types
   PairConstants batch_constants;
   bool batch_constants_valid = false;
+  // likewise the radius and mass that fill every lane's radii and masses in a monodisperse bed
+  double batch_radius = 0, batch_mass = 0;
+  bool batch_sizes_valid = false;
   // contacts with the plane and cylinder walls, queued for the batched law
   std::unique_ptr<contact::PairBatch> wall_batch = std::make_unique<contact::PairBatch>();
   WallLane wall_lanes[contact::batch_capacity];

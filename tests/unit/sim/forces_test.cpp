@@ -2,7 +2,9 @@
 // candidates) against a brute-force reference: every pair of a random, overlapping bed and
 // every particle against a plane and a capped cylinder, evaluated one by one with the scalar
 // law of contact/hertz_mindlin.hpp. The two must agree to round-off on 1, 2 and 3 threads,
-// histories included, over several steps (so that carried histories are compared too).
+// histories included, over several steps (so that carried histories are compared too), on a
+// bed of two types and sizes and on one of a single type and size (whose constants, radii
+// and masses the engine fills into its batches once instead of gathering them per pair).
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -40,7 +42,8 @@ SceneSpec scene() {
 // A dense bed in the cylinder: spheres of 0.5 mm (and a second type of 0.505 mm) on a
 // jittered cubic lattice of 1 mm, so that about half of the lattice neighbours overlap, by
 // up to ~1 % of a radius; random velocities and spins. The outer spheres touch the walls.
-State random_bed(unsigned seed) {
+// monodisperse: every sphere of type 0 and exactly 0.5 mm (the engine's one-size path).
+State random_bed(unsigned seed, bool monodisperse = false) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.0, 1.0);
   State s;
@@ -48,8 +51,8 @@ State random_bed(unsigned seed) {
   for (int ix = -8; ix <= 8; ++ix)
     for (int iy = -4; iy <= 4; ++iy)
       for (int iz = -8; iz <= 8; ++iz) {
-        const bool big = pos(rng) < 0.2;
-        const double ri = big ? 0.000505 : 0.0005 * (1.0 + 0.004 * pos(rng));
+        const bool big = !monodisperse && pos(rng) < 0.2;
+        const double ri = monodisperse ? 0.0005 : big ? 0.000505 : 0.0005 * (1.0 + 0.004 * pos(rng));
         const Vec3 c = Vec3{ix * a, iy * a, iz * a} + Vec3{u(rng), u(rng), u(rng)} * 2e-6;
         // inside the walls, overlapping them by at most 1 % of a radius
         const double reach = 0.008 - 0.99 * ri;
@@ -150,17 +153,20 @@ class Reference {
   std::map<std::pair<ParticleId, int>, PairHistory> wall_history_;
 };
 
-void expect_matches_reference(int threads) {
+void expect_matches_reference(int threads, bool monodisperse = false) {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   const Model m = compile_model(scene());
-  State s = random_bed(11);
+  State s = random_bed(11, monodisperse);
   ASSERT_GT(s.particles.size(), 600);  // above the engine's threshold for threads
   Reference ref;
   int touching = 0;
   double max_rel = 0.0;
   for (int round = 0; round < 3; ++round) {
     compute_forces(m, s);
+    // the path taken: one type and one size (constants, radii and masses filled once) or the general one
+    EXPECT_EQ(s.neighbor.single_type >= 0, monodisperse);
+    EXPECT_EQ(s.neighbor.uniform_radius, monodisperse ? 0.0005 : -1.0);
     const Loads want = ref.forces(m, s);
     const ParticleStore& p = s.particles;
     // scale of the forces: the largest contact force in the bed
@@ -189,3 +195,7 @@ void expect_matches_reference(int threads) {
 TEST(Forces, MatchTheScalarLawOnOneThread) { expect_matches_reference(1); }
 TEST(Forces, MatchTheScalarLawOnTwoThreads) { expect_matches_reference(2); }
 TEST(Forces, MatchTheScalarLawOnThreeThreads) { expect_matches_reference(3); }
+TEST(Forces, MatchTheScalarLawOnAMonodisperseBed) {
+  expect_matches_reference(1, true);
+  expect_matches_reference(2, true);
+}
