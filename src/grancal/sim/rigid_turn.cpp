@@ -22,8 +22,6 @@ void turn_rigidly(State& s, const Vec3& point, const Vec3& axis, double angle) {
     p.x[i] = point + turn(p.x[i] - point);
     p.v[i] = turn(p.v[i]);
     p.w[i] = turn(p.w[i]);
-    p.f[i] = turn(p.f[i]);
-    p.t[i] = turn(p.t[i]);
   }
   for (PairHistory& h : s.pairs.history) turn_history(h);
   for (PairHistory& h : s.wall_history) turn_history(h);
@@ -32,11 +30,9 @@ void turn_rigidly(State& s, const Vec3& point, const Vec3& axis, double angle) {
     turn_history(m.history);
   }
   for (MeshClearance& c : s.mesh_clearance) c.gap = -1.0;  // the meshes may not have turned alike
-  for (WallLoad& l : s.wall_loads) {
-    l.force = turn(l.force);
-    l.torque = turn(l.torque);
-  }
-  s.particles_changed();  // the cell grid no longer matches: rebuild, carrying the histories
+  // the cell grid no longer matches: rebuild, carrying the histories; the forces, torques and
+  // wall loads are recomputed from the turned state before they are used
+  s.particles_changed();
 }
 
 }  // namespace grancal

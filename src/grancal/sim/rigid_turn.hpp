@@ -1,11 +1,11 @@
 #pragma once
 // Turning the whole state rigidly about an axis: what a drum case's start tilt does to its
 // settled bed (rotation.start_tilt_deg, drum/run.cpp). Every vector of the state turns with
-// the particles: positions about the axis, velocities, spins, forces, and the contact
-// histories (the tangential and rolling springs of PHYSICS.md are vectors in the world
-// frame, so a rigid turn of the contact turns them). Distances between particles and to any
-// wall that is symmetric about the axis are unchanged, so every contact keeps its overlap
-// and its history; mesh walls must be turned with the particles by the caller (their
+// the particles: positions about the axis, velocities, spins and the contact histories (the
+// tangential and rolling springs of PHYSICS.md are vectors in the world frame, so a rigid
+// turn of the contact turns them); the forces are derived, and recomputed. Distances
+// between particles and to any wall that is symmetric about the axis are unchanged, so every
+// contact keeps its overlap and its history; mesh walls must be turned with the particles by the caller (their
 // motion's start_angle), or stay only where they are symmetric about the axis.
 #include "grancal/core/vec3.hpp"
 #include "grancal/sim/state.hpp"
