@@ -81,10 +81,16 @@ bool SequentialDesign::done() const {
 
 std::string SequentialDesign::stop_reason() const {
   if (!done()) return "";
-  if (converged_)
-    return fmt::format("the 95 % credible region stopped moving (overlap >= {} for {} sets in a row, surrogate share of "
-                       "the variance {:.2f} <= {}) after {} parameter sets",
-                       options_.stable_overlap, options_.stable_sets, last_surrogate_share_, options_.max_surrogate_share, reported_);
+  if (converged_) {
+    std::string reason = fmt::format(
+        "the 95 % credible region stopped moving (overlap >= {} for {} sets in a row, surrogate share of the variance "
+        "{:.2f} <= {}) after {} parameter sets",
+        options_.stable_overlap, options_.stable_sets, converged_share_, options_.max_surrogate_share, converged_after_);
+    const int more = reported_ - converged_after_;  // sets in flight then: finished, and in the answer
+    if (more == 1) reason += "; 1 more set, in flight then, was finished and is used";
+    if (more > 1) reason += fmt::format("; {} more sets, in flight then, were finished and are used", more);
+    return reason;
+  }
   return fmt::format("budget of {} parameter sets reached", options_.budget);
 }
 
@@ -191,7 +197,11 @@ void SequentialDesign::report(const std::vector<double>& params, const std::vect
   const bool sure = last_surrogate_share_ <= options_.max_surrogate_share;
   stable_ = last_overlap_ >= options_.stable_overlap && sure ? stable_ + 1 : 0;
   last_region_ = region;
-  if (stable_ >= options_.stable_sets && sequential_reported_ >= options_.min_sequential) converged_ = true;
+  if (!converged_ && stable_ >= options_.stable_sets && sequential_reported_ >= options_.min_sequential) {
+    converged_ = true;
+    converged_share_ = last_surrogate_share_;
+    converged_after_ = reported_;
+  }
 }
 
 }  // namespace grancal::calibration

@@ -86,6 +86,8 @@ class SequentialDesign {
   std::vector<std::vector<double>> pending_;
   int proposed_ = 0, reported_ = 0, sequential_reported_ = 0, stable_ = 0;
   bool converged_ = false;
+  double converged_share_ = 1;  // the surrogate share and the sets reported when it converged
+  int converged_after_ = 0;
   double last_overlap_ = 0, last_surrogate_share_ = 1;
   std::vector<bool> last_region_;
   RegimeSurrogate surrogate_;

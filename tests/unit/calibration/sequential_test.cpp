@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <numeric>
 
@@ -107,12 +109,34 @@ TwinResult run_twin(double mu_r, double mu, std::uint64_t seed) {
   return r;
 }
 
+// A converged stop states the state at convergence: its surrogate share within the rule's
+// bound, and the sets then in flight (finished afterwards, in the answer) counted apart, so
+// that the sets add up to those reported. (The last set in flight's own share may exceed the
+// bound; before 2026-12-22 the message printed that one.)
+void expect_stop_reason_of_its_state(const TwinResult& r, const char* what) {
+  double share = 0, bound = 0;
+  int after = 0, more = 0;
+  const std::size_t at = r.stop.find("variance ");
+  if (r.stop.rfind("the 95 % credible region stopped moving", 0) != 0 || at == std::string::npos) return;  // the budget
+  ASSERT_EQ(std::sscanf(r.stop.c_str() + at, "variance %lf <= %lf) after %d", &share, &bound, &after), 3) << r.stop;
+  const std::size_t in_flight = r.stop.find("; ");
+  if (in_flight != std::string::npos) {
+    ASSERT_EQ(std::sscanf(r.stop.c_str() + in_flight, "; %d more", &more), 1) << r.stop;
+  }
+  EXPECT_LE(share, bound) << what << ": " << r.stop;
+  EXPECT_EQ(after + more, r.sets) << what << ": " << r.stop;
+  // run_twin keeps two sets in flight and finishes the oldest first: when it converged, the
+  // other one was in flight
+  EXPECT_EQ(more, 1) << what << ": " << r.stop;
+}
+
 void expect_truth_inside(const TwinResult& r, const char* what) {
   EXPECT_LT(r.credibility, 0.95) << what << ": the truth lies outside the 95 % region";
   EXPECT_LE(r.sets, 30) << what;
   // a set's runs are deterministic in a drum campaign: a second set at one point adds nothing
   EXPECT_EQ(r.repeated, 0) << what << ": sets proposed at the point of an earlier set";
   EXPECT_FALSE(r.stop.empty()) << what;
+  expect_stop_reason_of_its_state(r, what);
   std::printf("[twin] %s: credibility of the truth %.3f after %d sets (%s); 95 %%: mu_r %.3f-%.3f, mu %.3f-%.3f "
               "(a perfect surrogate: widths %.3f, %.3f)\n  %s\n", what, r.credibility, r.sets, r.stop.c_str(),
               r.interval_mu_r.first, r.interval_mu_r.second, r.interval_mu.first, r.interval_mu.second, r.oracle_widths[0],
