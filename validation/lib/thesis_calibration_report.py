@@ -1,0 +1,157 @@
+#!/usr/bin/env python3
+"""validation/thesis-calibration's helper (Python standard library only).
+
+  thesis_calibration_report.py status DIR
+      prints the campaign's runs so far (DIR/campaign.sqlite, read only): per parameter set
+      its coefficients and, per speed, the angle +- its standard error, the regime, the
+      simulated and wall seconds; then the sets and runs done and the run-hours spent.
+  thesis_calibration_report.py section DIR COMMIT MACHINE COMMAND
+      prints docs/VALIDATION.md's section from the finished campaign (DIR/calibration.json,
+      DIR/credibility-*.json, DIR/wall_s, DIR/console.log).
+"""
+import json
+import math
+import re
+import sqlite3
+import sys
+from pathlib import Path
+
+# The thesis's Table 7 (DATA.md): per speed the measured angle and the factorial run closest
+# to it (rolling, static friction, simulated angle). Reference data, not results of ours.
+TABLE7 = {10: (39.83, 1.0, 0.75, 39.47), 20: (40.50, 1.0, 0.5, 40.34), 30: (41.87, 1.0, 0.5, 41.20),
+          40: (42.46, 1.0, 0.75, 40.06), 50: (43.36, 1.0, 0.75, 40.70)}
+THESIS_FITS = (("rolling=1.0,static=0.5", "1.0, 0.5"), ("rolling=1.0,static=0.75", "1.0, 0.75"))
+
+
+def fail(msg):
+    print(f"thesis_calibration_report.py: {msg}", file=sys.stderr)
+    sys.exit(1)
+
+
+def read_json(path):
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        fail(f"{path}: {e}")
+
+
+def number(x, digits=2):
+    return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{digits}f}"
+
+
+def store_runs(db):
+    if not Path(db).exists():
+        fail(f"{db} not found")
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    try:
+        rows = con.execute(
+            "SELECT run, point, condition_rpm, parameters, status, angle_mean, angle_stderr, regime, simulated_s, "
+            "wall_s, message FROM runs ORDER BY point, condition_rpm").fetchall()
+    finally:
+        con.close()
+    return rows
+
+
+def status(d):
+    rows = store_runs(Path(d) / "campaign.sqlite")
+    sets = {}
+    for run, point, rpm, params, st, mean, se, regime, sim, wall, msg in rows:
+        sets.setdefault(point, (json.loads(params), []))[1].append((rpm, st, mean, se, regime, sim, wall, msg))
+    speeds = sorted({r[2] for r in rows})
+    if not rows:
+        print("no run has finished yet")
+        return
+    print(f"{len(rows)} runs finished in {len(sets)} parameter sets "
+          f"({sum(1 for p in sets.values() if len(p[1]) == len(speeds))} with every speed seen so far), "
+          f"{sum(r[9] or 0 for r in rows) / 3600:.1f} run-hours")
+    print("| set | rolling, static | " + " | ".join(f"{s:g} rpm" for s in speeds) + " |")
+    print("|---|---|" + "---|" * len(speeds))
+    for point, (params, runs) in sorted(sets.items()):
+        by_rpm = {r[0]: r for r in runs}
+        cells = []
+        for s in speeds:
+            r = by_rpm.get(s)
+            if r is None:
+                cells.append("-")
+            elif r[1] != "ok":
+                cells.append(f"failed: {r[7]}")
+            else:
+                cells.append(f"{number(r[2])} +- {number(r[3])} ({r[4] or '-'}; {number(r[5])} s, {number(r[6] / 60, 0)} min)")
+        print(f"| {point} | {params.get('rolling', float('nan')):.3f}, {params.get('static', float('nan')):.3f} | "
+              + " | ".join(cells) + " |")
+
+
+def stop_reason(log):
+    reason = "-"
+    try:
+        for line in Path(log).read_text().splitlines():
+            m = re.match(r"sequential design: (the 95 % credible region stopped moving.*|budget of .*)", line)
+            if m:
+                reason = m.group(1).strip()
+    except OSError:
+        pass
+    return reason
+
+
+def section(d, commit, machine, command):
+    d = Path(d)
+    cal = read_json(d / "calibration.json")
+    analysis = cal.get("analysis", {})
+    post = analysis.get("posterior")
+    if not post:
+        fail(f"{d}/calibration.json has no posterior")
+    rows = store_runs(d / "campaign.sqlite")
+    sets = len({r[1] for r in rows})
+    failed = sum(1 for r in rows if r[4] != "ok")
+    run_h = sum(r[9] or 0 for r in rows) / 3600
+    wall_h = float((d / "wall_s").read_text()) / 3600
+    mp = post["map"]["params"]
+    marg = post["marginals"]
+    corr = post["correlation"]["matrix"][0][1]
+    out = [
+        f"Command: `{command}` ({machine}), grancal.bin from commit {(d / 'commit').read_text().strip() if (d / 'commit').exists() else '-'},",
+        f"report at {commit}. examples/sugar-calibration.toml: the sugar drum of examples/sugar-drum.toml",
+        "(12,000 spheres, tilted start, early stop) at the five speeds of the thesis's Table 7, rolling",
+        "friction (particles) and sliding friction (particles and walls) in [0, 1], uniform prior, each",
+        "measured angle +- 0.5 deg; sequential design from a 6-set Latin hypercube, two 1-thread runs at once.",
+        "",
+        f"- **{sets} parameter sets, {len(rows)} runs** ({failed} failed), {run_h:.1f} run-hours, "
+        f"{wall_h:.1f} h of wall time over all invocations; design: {stop_reason(d / 'console.log')}.",
+        f"- MAP: rolling {number(mp['rolling'])}, static {number(mp['static'])}; correlation {corr:+.2f}; "
+        f"95 % region {100 * post['region_95']['share_of_box']:.1f} % of the box.",
+    ]
+    for p in ("rolling", "static"):
+        m = marg[p]
+        out.append(f"- {p}: 68 % {number(m['interval_68'][0])}-{number(m['interval_68'][1])}, "
+                   f"95 % {number(m['interval_95'][0])}-{number(m['interval_95'][1])}")
+    words = analysis.get("identifiability", {})
+    out += ["", "**The answer in words** (calibration.json, `identifiability`):", ""]
+    out += [f"- {line}" for line in words.get("lines", [])]  # the further measurements included
+    out += ["", "**The thesis's best fits asked** (`grancal calibrate --credibility`; inside the 95 % region below 0.95):", ""]
+    for fit, label in THESIS_FITS:
+        c = read_json(d / f"credibility-{re.sub('[=,]', '_', fit)}.json")["credibility"]
+        out.append(f"- rolling, static = {label}: credibility **{c:.3f}**")
+    out += ["", "**Per speed, beside Table 7** (the run closest to each measured angle):", "",
+            "| rpm | measured | thesis: rolling, static -> simulated | grancal: rolling, static -> simulated (run) |",
+            "|---|---|---|---|"]
+    for b in analysis.get("per_condition_best", []):
+        rpm = int(round(b["condition"]))
+        t = TABLE7.get(rpm)
+        thesis = f"{t[1]:g}, {t[2]:g} -> {t[3]:.2f}" if t else "-"
+        out.append(f"| {rpm} | {b['measured']:.2f} | {thesis} | {number(b['params']['rolling'])}, "
+                   f"{number(b['params']['static'])} -> {b['simulated']:.2f} ({b['run']}) |")
+    print("\n".join(out))
+
+
+def main(argv):
+    if len(argv) == 3 and argv[1] == "status":
+        status(argv[2])
+    elif len(argv) == 6 and argv[1] == "section":
+        section(*argv[2:])
+    else:
+        fail("usage: status DIR | section DIR COMMIT MACHINE COMMAND")
+
+
+if __name__ == "__main__":
+    main(sys.argv)
