@@ -94,6 +94,7 @@ void run_local(CampaignDriver& driver, const LocalOptions& options) {
   ProgressReporter progress(options.slots.runs_at_once);
   driver.set_parallel(options.slots.runs_at_once);
   std::vector<RunningJob> running;
+  bool report_due = false;  // a job finished: report once the freed workers have their next jobs
   try {
     while (!driver.complete()) {
       while (static_cast<int>(running.size()) < options.slots.runs_at_once) {
@@ -101,11 +102,13 @@ void run_local(CampaignDriver& driver, const LocalOptions& options) {
         if (!job) break;
         running.push_back(start_job(std::move(*job), options));
       }
+      if (report_due) progress.report(driver.progress(), driver.jobs_left());
+      report_due = false;
       if (running.empty()) {
         if (driver.complete()) break;
         throw Error("campaign stalled: no job is ready and none is running");
       }
-      if (reap_finished(running, driver, progress) > 0) progress.report(driver.progress(), driver.jobs_left());
+      if (reap_finished(running, driver, progress) > 0) report_due = true;
       else std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   } catch (...) {

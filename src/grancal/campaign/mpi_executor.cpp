@@ -90,6 +90,7 @@ void run_mpi_coordinator(CampaignDriver& driver, const MpiSession& mpi) {
   driver.set_parallel(workers);
   std::vector<int> idle;
   std::map<int, Job> in_flight;  // worker rank -> its job
+  bool report_due = false;       // a job finished: report once the freed worker has its next job
   for (;;) {
     while (!idle.empty()) {
       std::optional<Job> job = driver.next_job();
@@ -98,6 +99,8 @@ void run_mpi_coordinator(CampaignDriver& driver, const MpiSession& mpi) {
       in_flight.emplace(idle.back(), std::move(*job));
       idle.pop_back();
     }
+    if (report_due) progress.report(driver.progress(), driver.jobs_left());
+    report_due = false;
     if (driver.complete()) break;
     if (in_flight.empty() && static_cast<int>(idle.size()) == workers)
       throw Error("campaign stalled: no job is ready and none is running");
@@ -108,7 +111,7 @@ void run_mpi_coordinator(CampaignDriver& driver, const MpiSession& mpi) {
       const JobOutcome outcome = outcome_from_json(nlohmann::json::parse(m.text));
       driver.finish(it->second, outcome);
       progress.job_finished(it->second, outcome.wall_s);
-      progress.report(driver.progress(), driver.jobs_left());
+      report_due = true;
       in_flight.erase(it);
     }
     idle.push_back(m.source);
