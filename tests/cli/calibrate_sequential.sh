@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The sequential design end to end on a synthetic experiment with a slipping step: the
 # campaign stops within its budget, the truth lies inside the 95 % credible region
-# (--credibility), the console says what is pinned; a SIGKILL in the middle and --resume
-# lose and repeat nothing; bad input is refused before any run (a budget below the start
-# design, bounds that exclude every stored run, bad --credibility points).
+# (--credibility), the console says what is pinned; a second process on the running
+# campaign's folder is refused; a SIGKILL in the middle and --resume lose and repeat
+# nothing; bad input is refused before any run (a budget below the start design, bounds
+# that exclude every stored run, bad --credibility points).
 # Usage: bash calibrate_sequential.sh <grancal> <repo-root>
 set -uo pipefail
 grancal=$1; root=$2
@@ -22,6 +23,12 @@ for _ in $(seq 1 400); do
   [ "${n:-0}" -ge 16 ] && break
   sleep 0.05
 done
+# a second process on the same folder while the first runs: refused, nothing run or changed
+kill -0 "$pid" 2>/dev/null || { cat "$work/first.log"; fail "the campaign ended before the second process"; }
+"$grancal" calibrate "$campaign" --out "$out" --resume --jobs 2 >"$work/second-at-once.log" 2>&1
+rc=$?
+[ "$rc" = 2 ] && grep -q "is in use by another grancal calibrate (pid $pid" "$work/second-at-once.log" \
+  || { cat "$work/second-at-once.log"; fail "a second campaign process on one folder was not refused (exit $rc)"; }
 kill -KILL "$pid" 2>/dev/null || { cat "$work/first.log"; fail "the campaign ended before the kill"; }
 wait "$pid" 2>/dev/null
 before=$(sqlite3 "$db" "SELECT count(*) FROM runs")

@@ -11,6 +11,7 @@
 #include "grancal/campaign/driver.hpp"
 #include "grancal/campaign/executor.hpp"
 #include "grancal/campaign/mpi_executor.hpp"
+#include "grancal/campaign/out_lock.hpp"
 #include "grancal/campaign/report.hpp"
 #include "grancal/campaign/store.hpp"
 #include "grancal/core/error.hpp"
@@ -20,6 +21,7 @@ namespace grancal::campaign {
 namespace {
 
 struct Setup {
+  OutLock lock;  // first: held until the store is closed
   CampaignSpec spec;
   std::filesystem::path out;
   Store store;
@@ -53,16 +55,18 @@ Setup prepare(const CalibrateOptions& o) {
   const std::string hash = definition_hash(spec);
   if (!o.resume && std::filesystem::exists(db))
     throw Error("'" + db.string() + "' exists already: continue it with --resume, or choose another --out");
+  if (o.resume && !std::filesystem::exists(db)) throw Error("--resume: no results database at '" + db.string() + "'");
+  if (!o.resume) std::filesystem::create_directories(out);
+  OutLock lock = OutLock::acquire(out);  // no other campaign process writes here from now on
   if (o.resume) {
     Store store = Store::open_for_resume(db, hash);
     if (spec.design.kind == DesignKind::sequential) check_stored_runs_inside(spec, store);
     log::info("resuming campaign '{}' in {}", spec.name, out.string());
-    return {std::move(spec), out, std::move(store)};
+    return {std::move(lock), std::move(spec), out, std::move(store)};
   }
-  std::filesystem::create_directories(out);
   Store store = Store::create(db, spec.name, hash, spec.parameter_names());
   log::info("campaign '{}': {} design, results in {}", spec.name, to_string(spec.design.kind), db.string());
-  return {std::move(spec), out, std::move(store)};
+  return {std::move(lock), std::move(spec), out, std::move(store)};
 }
 
 int finish(const Setup& s, const CampaignDriver& driver, const CalibrateOptions& o) {
