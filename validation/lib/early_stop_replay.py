@@ -3,13 +3,15 @@
 
 For each prefix of a run's angle.csv (every --every samples), `grancal analyze` measures the
 headline angle as the run would have at that time; the early stop of docs/CASE_FILE.md is then
-due where the window tests steady, holds at least MIN_CYCLES complete cycles, its standard
-error is at most TARGET, the bed has had its first avalanche and the rotation time is at least
+due where the window tests steady, holds at least MIN_CYCLES complete cycles (or its angle's
+std is at most 0.01 deg: no swing), its standard error is at most TARGET, the bed has had its first avalanche and the rotation time is at least
 MIN_ROTATION. Prints, per (target, min_cycles), where the run would have stopped, the angle and
 error it would have reported, and how far that is from the long run's own headline.
 Usage: early_stop_replay.py GRANCAL RUN_DIR [--targets 0.5,1.0] [--cycles 0,2,4,6] [--min-rotation 1.0] [--every 2] [--json OUT]
 """
 import argparse, csv, json, os, shutil, subprocess, sys, tempfile
+
+STILL_STD_DEG = 0.01  # analysis/headline.hpp: a window this still needs no cycles
 
 
 def analyze(grancal, run_dir, rows, header, work):
@@ -54,6 +56,7 @@ def main():
             if j is None:
                 continue
             prefixes.append({"t": times[n - 1], "steady": j["steady"], "cycles": j["angle_deg"].get("cycles", 0),
+                             "std": j["angle_deg"]["std"],
                              "mean": j["angle_deg"]["mean"], "stderr": j["angle_deg"]["stderr"],
                              "block_size": j["angle_deg"]["block_size"], "from_s": j["window"]["from_s"],
                              "avalanche": j["first_avalanche_s"] is not None})
@@ -69,7 +72,9 @@ def main():
                                         "to_s": times[-1]}, "stops": [], "prefixes": prefixes}
     for target in [float(x) for x in a.targets.split(",")]:
         for k in [int(x) for x in a.cycles.split(",")]:
-            stop = next((p for p in prefixes if p["steady"] and p["avalanche"] and p["cycles"] >= k and p["stderr"] <= target), None)
+            # the cycles, or an angle that does not swing (HeadlineSettings::still_std_deg)
+            stop = next((p for p in prefixes if p["steady"] and p["avalanche"] and (p["cycles"] >= k or p["std"] <= STILL_STD_DEG)
+                         and p["stderr"] <= target), None)
             if stop is None:
                 print(f"| {target:g} | {k} | not within {times[-1]:.2f} s | | | | | |")
                 out["stops"].append({"target": target, "min_cycles": k, "t": None})

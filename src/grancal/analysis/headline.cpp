@@ -109,8 +109,9 @@ HeadlineAngle headline_angle(std::span<const double> t, std::span<const double> 
   h.from_s = t[h.from_index];
   h.to_s = t[n - 1];
   h.stats = window_stats(x.subspan(h.from_index));
-  h.converged = h.steady && cfg.target_stderr_deg > 0 && h.stats.cycles >= cfg.min_cycles &&
-                h.stats.stderr_mean <= cfg.target_stderr_deg;
+  // the window spans enough of the angle's swing, or the angle does not swing (headline.hpp)
+  const bool swing_covered = h.stats.cycles >= cfg.min_cycles || h.stats.std <= cfg.still_std_deg;
+  h.converged = h.steady && cfg.target_stderr_deg > 0 && swing_covered && h.stats.stderr_mean <= cfg.target_stderr_deg;
   return h;
 }
 

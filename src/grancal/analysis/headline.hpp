@@ -22,7 +22,11 @@
 // the angle's swing in the window, and a standard error at most target_stderr_deg (> 0).
 // Without the cycles a window shorter than one slump of the bed can test steady with a small
 // block-average error: the sugar drum at 30 rpm stopped on 0.6 s at 48.41 +- 0.38 deg where
-// its angle swings by 3-9 deg every 0.3-0.6 s (docs/MEASUREMENT.md).
+// its angle swings by 3-9 deg every 0.3-0.6 s (docs/MEASUREMENT.md). A window whose angle does
+// not swing at all (std at most still_std_deg) needs no cycles: a bed that slides on the wall
+// as one block holds its angle to 1e-6 deg, so its cycles count round-off's crossings of the
+// mean, which gave the sugar drum's slipping set 0 cycles at 10 rpm (no stop in 2 s) and 4 at
+// 20 rpm (docs/MEASUREMENT.md).
 #include <cmath>
 #include <cstddef>
 #include <span>
@@ -42,7 +46,8 @@ struct HeadlineSettings {
   double settle_window_s = 0.1;          // after the first avalanche's start
   double avalanche_drop_deg = 2.5;       // FeatureSettings::avalanche_drop_deg
   double target_stderr_deg = 0.0;        // > 0: `converged` once steady and stderr <= target
-  std::size_t min_cycles = 4;            // ... and at least this many complete cycles in the window
+  std::size_t min_cycles = 4;            // ... and at least this many complete cycles in the window,
+  double still_std_deg = 0.01;           // unless the angle's std there is at most this (no swing)
   double from_s = NAN;                   // finite: the window starts here (from_time rule)
 };
 
@@ -55,7 +60,8 @@ struct HeadlineAngle {
   double first_avalanche_s = NAN;            // start of that first avalanche; NaN without one
   double first_avalanche_deg = NAN;          // the line-fit angle at that time (the peak the bed first fails at)
   bool steady = false;             // the window is a tested steady state
-  bool converged = false;          // steady, stats.cycles >= min_cycles, stats.stderr_mean <= target (> 0)
+  bool converged = false;          // steady, stats.cycles >= min_cycles (or std <= still_std_deg),
+                                   // stats.stderr_mean <= target (> 0)
   std::string note;                // one line: why this window (and why not steady)
 };
 

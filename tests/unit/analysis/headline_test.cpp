@@ -140,6 +140,48 @@ TEST(Headline, ConvergedNeedsSteadyAndTheTarget) {
   EXPECT_FALSE(headline_angle(s.t, s.x, cfg).converged);
 }
 
+// The sugar drum's slipping set at 10 rpm (examples/sugar-calibration.toml's set 1, rolling
+// 0.96, sliding 0.16; 2026-12-22), shape and scale: tilted to 40.7 deg, the bed slides back to
+// 13 deg, comes up to 23 deg by 0.4 s and then slides on the wall as one block, its angle still
+// to 1e-6 deg (a slow wave of that size). Its window holds no complete cycle, so with the
+// cycles alone it never converged (the run went its full 2 s). A still angle needs no cycles;
+// the same shape swinging by 0.5 deg still does.
+Series slipping_bed(double hold_amplitude_deg) {
+  Series s;
+  const double pi = std::acos(-1.0);
+  for (int i = 0; i <= 100; ++i) {
+    const double t = 0.01 * i;
+    double a = 22.994389 + hold_amplitude_deg * std::sin(2 * pi * (t - 0.4) / 1.5);
+    if (t < 0.1) a = 40.7 - (40.7 - 18.6) * t / 0.1;  // the slide back from the tilt
+    else if (t < 0.2) a = 18.6 - 5.4 * (t - 0.1) / 0.1;
+    else if (t < 0.4) a = 13.2 + (a - 13.2) * (t - 0.2) / 0.2;
+    s.add(a);
+  }
+  return s;
+}
+
+TEST(Headline, AStillAngleConvergesWithoutCyclesASwingingOneDoesNot) {
+  HeadlineSettings cfg;
+  cfg.target_stderr_deg = 0.5;
+  const Series still = slipping_bed(1e-6);
+  const HeadlineAngle h = headline_angle(still.t, still.x, cfg);
+  EXPECT_TRUE(h.steady) << h.note;
+  EXPECT_LT(h.stats.cycles, cfg.min_cycles);
+  EXPECT_LE(h.stats.std, cfg.still_std_deg);
+  EXPECT_NEAR(h.stats.mean, 22.994389, 1e-5);
+  EXPECT_TRUE(h.converged);
+  cfg.still_std_deg = 0;  // the cycles alone: as before
+  EXPECT_FALSE(headline_angle(still.t, still.x, cfg).converged);
+  cfg.still_std_deg = HeadlineSettings{}.still_std_deg;
+  const Series swinging = slipping_bed(0.5);
+  const HeadlineAngle w = headline_angle(swinging.t, swinging.x, cfg);
+  EXPECT_TRUE(w.steady) << w.note;  // steady and its error within the target: only the cycles hold it
+  EXPECT_LE(w.stats.stderr_mean, cfg.target_stderr_deg);
+  EXPECT_LT(w.stats.cycles, cfg.min_cycles);
+  EXPECT_GT(w.stats.std, cfg.still_std_deg);
+  EXPECT_FALSE(w.converged) << w.note;
+}
+
 // The sugar drum (examples/sugar-drum.toml) turned from rest at 10 rpm: its line-fit angle
 // every 0.01 s over the first 1.02 s (validation/ladder, 2026-12-20). The bed has risen to
 // 51.3 deg and only begun to fall (2.5 deg from the top): it has not failed yet, but the

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "drum_test_util.hpp"
+#include "grancal/analysis/headline.hpp"
 #include "grancal/analysis/flow_output.hpp"
 #include "grancal/drum/run.hpp"
 #include "grancal/mesh/drum_mesh.hpp"
@@ -108,8 +109,8 @@ TEST(DrumRun, TheSummarySaysWhatTheEarlyStopWaitedFor) {
   EXPECT_EQ(j["early_stop"].at("min_rotation_s").get<double>(), 0.1);
   const bool stopped = j.at("early_stopped").get<bool>();
   const auto cycles = j.at("angle_deg").at("cycles").get<std::size_t>();
-  if (stopped) {  // an early stop implies what it waited for
-    EXPECT_GE(cycles, 3u);
+  if (stopped) {  // an early stop implies what it waited for: the cycles, or an angle that does not swing
+    EXPECT_TRUE(cycles >= 3u || j.at("angle_deg").at("std").get<double>() <= analysis::HeadlineSettings{}.still_std_deg);
     EXPECT_LE(j.at("angle_deg").at("stderr").get<double>(), 0.5);
     EXPECT_TRUE(j.at("steady").get<bool>());
   }
