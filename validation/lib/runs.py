@@ -1,8 +1,20 @@
-"""Readers shared by the validation reports (standard library only): LIGGGHTS logs and the
-angle series that `grancal analyze --series` writes."""
+"""Readers shared by the validation reports (standard library only): LIGGGHTS logs, the
+angle series that `grancal analyze --series` writes, and grancal's JSON outputs."""
 import csv
+import json
 import math
 import re
+import sys
+
+
+def read_json(path, who):
+    """The JSON file at path; exits 1 with "who: path: why" when it cannot be read."""
+    try:
+        with open(path) as f:
+            return json.load(f)
+    except (OSError, ValueError) as e:
+        print(f"{who}: {path}: {e}", file=sys.stderr)
+        sys.exit(1)
 
 
 def read_thermo(log):

@@ -16,6 +16,8 @@ import sqlite3
 import sys
 from pathlib import Path
 
+import runs
+
 # The thesis's Table 7 (DATA.md): per speed the measured angle and the factorial run closest
 # to it (rolling, static friction, simulated angle). Reference data, not results of ours.
 TABLE7 = {10: (39.83, 1.0, 0.75, 39.47), 20: (40.50, 1.0, 0.5, 40.34), 30: (41.87, 1.0, 0.5, 41.20),
@@ -29,11 +31,7 @@ def fail(msg):
 
 
 def read_json(path):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except (OSError, ValueError) as e:
-        fail(f"{path}: {e}")
+    return runs.read_json(path, "thesis_calibration_report.py")
 
 
 def number(x, digits=2):

@@ -8,12 +8,13 @@
   twins_report.py section COMMIT MACHINE COMMAND REVOLUTIONS TRUTH_DIR...
       prints docs/VALIDATION.md's twins section from the truths' folders.
 """
-import json
 import math
 import re
 import sqlite3
 import sys
 from pathlib import Path
+
+import runs
 
 
 def fail(msg):
@@ -22,11 +23,7 @@ def fail(msg):
 
 
 def read_json(path):
-    try:
-        with open(path) as f:
-            return json.load(f)
-    except (OSError, ValueError) as e:
-        fail(f"{path}: {e}")
+    return runs.read_json(path, "twins_report.py")
 
 
 def target(truth_dir, rpm):
