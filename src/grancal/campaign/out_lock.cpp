@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "grancal/core/error.hpp"
+#include "grancal/core/log.hpp"
 
 namespace grancal::campaign {
 
@@ -32,14 +33,14 @@ OutLock OutLock::acquire(const std::filesystem::path& dir) {
                             "continue with --resume",
                             dir.string(), holder.empty() ? "its pid is not recorded yet" : holder));
   }
-  // the holder, for the message above (the lock is the flock, not this text)
+  // the holder, for the message above; the lock is the flock, so without the text only that
+  // message loses the pid
   const std::time_t now = std::time(nullptr);
   char when[32] = "";
   std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
   const std::string text = fmt::format("pid {}, started {}\n", ::getpid(), when);
-  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size())) {
-    // the lock holds without the text; only the refusal's message loses the pid
-  }
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size()))
+    log::debug("could not record the pid in '{}': {}", file.string(), std::strerror(errno));
   return OutLock(fd);
 }
 
