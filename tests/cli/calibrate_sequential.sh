@@ -3,8 +3,9 @@
 # campaign stops within its budget, the truth lies inside the 95 % credible region
 # (--credibility), the console says what is pinned; a second process on the running
 # campaign's folder is refused; a SIGKILL in the middle and --resume lose and repeat
-# nothing; bad input is refused before any run (a budget below the start design, bounds
-# that exclude every stored run, bad --credibility points).
+# nothing, also when the kill leaves a start set half done; bad input is refused before any
+# run (a budget below the start design, bounds that exclude every stored run, bad
+# --credibility points).
 # Usage: bash calibrate_sequential.sh <grancal> <repo-root>
 set -uo pipefail
 grancal=$1; root=$2
@@ -46,6 +47,38 @@ grep -q "sequential design: " "$work/second.log" || { cat "$work/second.log"; fa
 grep -q "Posterior over the parameters" "$work/second.log" || { cat "$work/second.log"; fail "no posterior on the console"; }
 grep -q "sliding friction only bounded below" "$work/second.log" || { cat "$work/second.log"; fail "no identifiability sentence for static friction"; }
 [ -s "$out/calibration.json" ] || fail "no calibration.json"
+
+# 1b. killed while a start set is half done (one of its two speeds stored), resumed: that set is
+# finished, not proposed a second time (the same parameters under a new number), and no two
+# sets share parameters. Runs last 0.3-0.6 s here so that the kill lands inside the start design.
+sed -e 's|^duration_s = .*|duration_s = [0.3, 0.6]|' "$campaign" >"$work/slow.toml"
+slow=$work/slow; sdb=$slow/campaign.sqlite
+half_done() { sqlite3 -readonly "$sdb" "SELECT point FROM runs GROUP BY point HAVING count(*) = 1 LIMIT 1" 2>/dev/null; }
+halfpoint=""
+for attempt in 1 2 3 4 5; do  # a run may finish between the look and the kill: then again
+  rm -rf "$slow"
+  "$grancal" calibrate "$work/slow.toml" --out "$slow" --jobs 2 >"$work/slow-first.log" 2>&1 &
+  pid=$!
+  for _ in $(seq 1 1500); do
+    n=0
+    [ -e "$sdb" ] && n=$(sqlite3 -readonly "$sdb" "SELECT count(*) FROM runs" 2>/dev/null || echo 0)
+    [ "${n:-0}" -ge 1 ] && [ "${n:-0}" -le 9 ] && [ -n "$(half_done)" ] && break
+    sleep 0.02
+  done
+  kill -KILL "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
+  n=$(sqlite3 -readonly "$sdb" "SELECT count(*) FROM runs" 2>/dev/null || echo 0)
+  [ "${n:-0}" -le 11 ] && halfpoint=$(half_done)
+  [ -n "$halfpoint" ] && break
+done
+[ -n "$halfpoint" ] || { cat "$work/slow-first.log"; fail "in 5 tries no kill landed on a half-done start set"; }
+"$grancal" calibrate "$work/slow.toml" --out "$slow" --resume --jobs 2 >"$work/slow-second.log" 2>&1 \
+  || { cat "$work/slow-second.log"; fail "resume of the half-done start set failed"; }
+ssets=$(sqlite3 "$sdb" "SELECT count(DISTINCT point) FROM runs")
+points=$(sqlite3 "$sdb" "SELECT count(DISTINCT parameters) FROM runs")
+[ "$points" = "$ssets" ] || { sqlite3 "$sdb" "SELECT point, parameters FROM runs ORDER BY point"; fail "$ssets sets but only $points distinct parameter sets: a set was run twice"; }
+[ "$(sqlite3 "$sdb" "SELECT count(*) FROM runs WHERE point = $halfpoint")" = 2 ] || fail "the half-done set $halfpoint was not finished"
+[ "$(sqlite3 "$sdb" "SELECT count(*) FROM runs")" = $((2 * ssets)) ] || fail "expected 2 runs per set after the half-done resume"
+echo "half-done start set $halfpoint finished on resume; $ssets sets, all distinct"
 
 # 2. the truth inside the 95 % region; a far point outside
 c=$("$grancal" calibrate --out "$out" --credibility rolling=0.5,static=0.6 --json) || fail "--credibility failed"

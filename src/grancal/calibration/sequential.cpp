@@ -94,12 +94,30 @@ std::string SequentialDesign::stop_reason() const {
   return fmt::format("budget of {} parameter sets reached", options_.budget);
 }
 
+bool SequentialDesign::claimed(const std::vector<double>& x) const {
+  const auto same = [&](const auto& p) { return same_point(p, x); };
+  return std::any_of(pending_.begin(), pending_.end(), same) || std::any_of(reported_points_.begin(), reported_points_.end(), same);
+}
+
+void SequentialDesign::resume_in_flight(const std::vector<double>& params) {
+  if (params.size() != problem_.bounds.size())
+    throw ParameterError("sequential design resume", fmt::format("{} parameters, expected {}", params.size(), problem_.bounds.size()));
+  if (claimed(params)) return;  // already in flight or finished: one set, not two
+  ++proposed_;
+  pending_.push_back(params);
+}
+
 std::optional<std::vector<double>> SequentialDesign::next() {
   if (converged_ || proposed_ >= options_.budget) return std::nullopt;
   if (proposed_ < options_.initial_points) {
-    std::vector<double> x = start_[static_cast<std::size_t>(proposed_++)];
-    pending_.push_back(x);
-    return x;
+    // The first start point not yet in flight or finished, matched by its parameters: a resumed
+    // store may hold any of them (a set killed before its first run was stored leaves a gap).
+    for (const std::vector<double>& x : start_) {
+      if (claimed(x)) continue;
+      ++proposed_;
+      pending_.push_back(x);
+      return x;
+    }
   }
   if (reported_ < options_.initial_points) return std::nullopt;  // the start design first
   if (static_cast<int>(pending_.size()) >= options_.batch) return std::nullopt;
@@ -183,6 +201,7 @@ void SequentialDesign::report(const std::vector<double>& params, const std::vect
   if (was_pending) pending_.erase(it);
   else ++proposed_;  // a set from a resumed store
   ++reported_;
+  reported_points_.push_back(params);
   std::size_t used = 0;
   for (const SimulatedValue& v : values)  // observables no measurement asks for are not modelled here
     if (v.observable < problem_.observables) values_.push_back(v), ++used;

@@ -62,6 +62,9 @@ class SequentialDesign {
   // A finished set: its simulated values (any number; none if every run failed). A set that
   // did not come from next() (a resumed store) is welcome too.
   void report(const std::vector<double>& params, const std::vector<SimulatedValue>& values);
+  // A set from a resumed store whose runs have not all finished: it is in flight again (counted
+  // as proposed, kept away from, and not proposed a second time); report() it once finished.
+  void resume_in_flight(const std::vector<double>& params);
   bool done() const;
   std::string stop_reason() const;  // "" while running
   int proposed() const { return proposed_; }
@@ -75,6 +78,7 @@ class SequentialDesign {
 
  private:
   void refit();
+  bool claimed(const std::vector<double>& x) const;  // in flight or reported (same parameters)
   std::vector<double> place();
   std::vector<double> to_unit(const std::vector<double>& x) const;
   double surrogate_share(const std::vector<bool>& region) const;
@@ -84,6 +88,7 @@ class SequentialDesign {
   std::vector<std::vector<double>> start_;
   std::vector<SimulatedValue> values_;
   std::vector<std::vector<double>> pending_;
+  std::vector<std::vector<double>> reported_points_;  // every reported set, with or without values
   int proposed_ = 0, reported_ = 0, sequential_reported_ = 0, stable_ = 0;
   bool converged_ = false;
   double converged_share_ = 1;  // the surrogate share and the sets reported when it converged

@@ -96,8 +96,14 @@ void CampaignDriver::schedule(SetState& s) {
     return;
   }
   if (spec_.experiment.reuse_beds && !s.bed_ready && std::filesystem::exists(bed_file(out_, s.set.point))) {
-    s.bed_ready = true;
-    log::info("set {}: reusing the settled bed {} left by an earlier session", s.set.point, bed_file(out_, s.set.point).string());
+    const std::string why_not = bed_mismatch(make_job(JobKind::settle, s, 0, false));
+    if (why_not.empty()) {
+      s.bed_ready = true;
+      log::info("set {}: reusing the settled bed {} left by an earlier session", s.set.point, bed_file(out_, s.set.point).string());
+    } else {
+      log::warn("set {}: the settled bed {} is not reused and is filled again: {}", s.set.point,
+                bed_file(out_, s.set.point).string(), why_not);
+    }
   }
   if (spec_.experiment.reuse_beds && !s.bed_ready) {
     ready_.push_back(make_job(JobKind::settle, s, 0, false));

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "grancal/campaign/store.hpp"
+#include "grancal/core/atomic_file.hpp"
 #include "grancal/core/error.hpp"
 
 namespace grancal::campaign {
@@ -75,6 +76,8 @@ std::filesystem::path bed_dir(const std::filesystem::path& out, int point) { ret
 std::filesystem::path bed_file(const std::filesystem::path& out, int point) { return bed_dir(out, point) / "settled_bed.bin"; }
 
 namespace {
+
+constexpr const char* fill_record_name = "fill.json";
 
 std::string number(double v) { return fmt::format("{}", v); }
 
@@ -160,6 +163,22 @@ std::filesystem::path working_dir(const Job& job) {
   return job.kind == JobKind::settle ? std::filesystem::path(job.dir.string() + ".partial") : job.dir;
 }
 
+std::string bed_mismatch(const Job& settle_job) {
+  const std::filesystem::path path = settle_job.dir / fill_record_name;
+  std::ifstream in(path);
+  if (!in) return "it has no " + std::string(fill_record_name) + " (an older grancal's fill)";
+  try {
+    const nlohmann::json record = nlohmann::json::parse(in);
+    const auto args = record.at("args").get<std::vector<std::string>>();
+    if (args != settle_job.args)
+      return fmt::format("it was filled with other settings ({}: {}; this set: {})", path.string(), fmt::join(args, " "),
+                         fmt::join(settle_job.args, " "));
+  } catch (const nlohmann::json::exception& e) {
+    return fmt::format("its {} is unreadable ({})", path.string(), e.what());
+  }
+  return "";
+}
+
 std::vector<std::string> child_arguments(const Job& job, int threads) {
   std::vector<std::string> a = job.args;
   a.insert(a.end(), {"--out", working_dir(job).string(), "--threads", std::to_string(threads)});
@@ -186,6 +205,8 @@ JobOutcome finish_job(const Job& job, int exit_status, double wall_s) {
       o.message = "the fill wrote no settled_bed.bin in " + dir.string();
       return o;
     }
+    const nlohmann::json record = {{"point", job.point}, {"values", job.params}, {"args", job.args}};
+    write_file_atomically(dir / fill_record_name, record.dump(2) + "\n");
     std::filesystem::remove_all(job.dir);
     std::filesystem::rename(dir, job.dir);
     o.ok = true;

@@ -64,6 +64,13 @@ void prepare_job(const Job& job);
 // finished bed into place. exit_status is the exit code, or 128 + signal number.
 JobOutcome finish_job(const Job& job, int exit_status, double wall_s);
 
+// A fill records what it filled in bed_dir/fill.json (point, parameter values and the child's
+// arguments: the case and every --set), written before the folder is moved into place, so a bed
+// and its record appear together. A bed is reused only for the same arguments; this says why
+// not ("" if it may be reused): no record (an older grancal's bed), or other arguments (the
+// set's number now belongs to other parameters, or the case changed).
+std::string bed_mismatch(const Job& settle_job);
+
 // Parses the angle statistics etc. of summary.json into a record (run, point, rpm, params
 // are taken from the job). Throws grancal::Error when a required field is missing.
 struct RunRecord;

@@ -1,8 +1,10 @@
 // Sequential design (`[design] kind = "sequential"`): drives grancal::calibration::
 // SequentialDesign. A set is proposed when a worker is free and fewer than a batch of sets are
 // in flight; it is reported once all its speeds have finished, with every observable of its
-// successful runs. Stored sets outside the campaign's bounds (bounds narrowed between
-// sessions) are left out, with a warning.
+// successful runs. On --resume, a stored set whose speeds have not all finished is in flight
+// again (the driver runs the rest), so the design neither proposes it twice nor forgets it.
+// Stored sets outside the campaign's bounds (bounds narrowed between sessions) are left out,
+// with a warning.
 #include <algorithm>
 #include <cmath>
 
@@ -36,6 +38,7 @@ class SequentialSource final : public PointSource {
       return false;
     }
     if (complete) report(set, records);
+    else design_.resume_in_flight(set.values);  // the driver finishes it; report() then
     return true;
   }
   bool replays_incomplete() const override { return true; }

@@ -211,5 +211,45 @@ TEST(SequentialDesign, WaitsForTheStartDesignAndCountsResumedSets) {
   EXPECT_FALSE(d.next().has_value());  // ... and no second before it finishes
 }
 
+// A resumed store: start set 1 finished, set 2 never stored a run (killed before its first
+// finished), set 3 had one of its speeds. Set 3 is in flight again, not proposed a second time;
+// set 2's point comes back (matched by parameters, not by how many sets were stored); the six
+// start points are handed out once each, and the design waits for set 3 before placing.
+TEST(SequentialDesign, AResumedSetInFlightIsNeitherProposedAgainNorForgotten) {
+  SequentialProblem p{{"mu_r", "mu"}, {{0, 1}, {0, 1}}, {{30, 0, 45, 1, 1}}, 1};
+  SequentialOptions o;
+  o.initial_points = 6;
+  o.budget = 10;
+  o.batch = 1;
+  std::vector<std::vector<double>> start;
+  {
+    SequentialDesign first(p, o);
+    while (auto x = first.next()) start.push_back(*x);
+  }
+  ASSERT_EQ(start.size(), 6u);
+  Random rng(2);
+  int run = 0;
+  SequentialDesign d(p, o);
+  d.report(start[0], {simulate(start[0], 30, 0.3, rng, ++run)});
+  d.resume_in_flight(start[2]);
+  d.resume_in_flight(start[2]);  // twice: still one set
+  EXPECT_EQ(d.proposed(), 2);
+  EXPECT_EQ(d.pending(), 1);
+  std::vector<std::vector<double>> got;
+  while (auto x = d.next()) got.push_back(*x);
+  const std::vector<std::vector<double>> expected = {start[1], start[3], start[4], start[5]};
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(d.proposed(), 6);
+  for (const auto& x : got) d.report(x, {simulate(x, 30, 0.3, rng, ++run)});
+  EXPECT_FALSE(d.next().has_value()) << "placed a set before the resumed start set finished";
+  d.report(start[2], {simulate(start[2], 30, 0.3, rng, ++run)});
+  EXPECT_EQ(d.pending(), 0);
+  EXPECT_EQ(d.reported(), 6);
+  const std::optional<std::vector<double>> placed = d.next();
+  ASSERT_TRUE(placed.has_value());
+  for (const auto& x : start) EXPECT_NE(*placed, x);
+  EXPECT_EQ(d.proposed(), 7);
+}
+
 }  // namespace
 }  // namespace grancal::calibration
