@@ -50,8 +50,12 @@ grep -q "sliding friction only bounded below" "$work/second.log" || { cat "$work
 
 # 1b. killed while a start set is half done (one of its two speeds stored), resumed: that set is
 # finished, not proposed a second time (the same parameters under a new number), and no two
-# sets share parameters. Runs last 0.3-0.6 s here so that the kill lands inside the start design.
-sed -e 's|^duration_s = .*|duration_s = [0.3, 0.6]|' "$campaign" >"$work/slow.toml"
+# sets share parameters. Runs last 0.3-0.6 s here so that the kill lands inside the start
+# design. Two sets in flight (batch = 2), so that 1c can check that the design does not
+# depend on which run finishes first.
+sed -e 's|^duration_s = .*|duration_s = [0.3, 0.6]|' -e 's|^kind = "sequential"|kind = "sequential"\nbatch = 2|' \
+  "$campaign" >"$work/slow.toml"
+grep -q '^batch = 2' "$work/slow.toml" || fail "the test's campaign has no [design] kind line to add batch to"
 slow=$work/slow; sdb=$slow/campaign.sqlite
 half_done() { sqlite3 -readonly "$sdb" "SELECT point FROM runs GROUP BY point HAVING count(*) = 1 LIMIT 1" 2>/dev/null; }
 halfpoint=""
@@ -79,6 +83,18 @@ points=$(sqlite3 "$sdb" "SELECT count(DISTINCT parameters) FROM runs")
 [ "$(sqlite3 "$sdb" "SELECT count(*) FROM runs WHERE point = $halfpoint")" = 2 ] || fail "the half-done set $halfpoint was not finished"
 [ "$(sqlite3 "$sdb" "SELECT count(*) FROM runs")" = $((2 * ssets)) ] || fail "expected 2 runs per set after the half-done resume"
 echo "half-done start set $halfpoint finished on resume; $ssets sets, all distinct"
+
+# 1c. the same campaign without a kill and with runs of 0-0.05 s: the runs finish in another
+# order, yet it places the same sets and stops at the same one (batches without timing,
+# docs/CALIBRATION.md)
+sed -e 's|^kind = "sequential"|kind = "sequential"\nbatch = 2|' "$campaign" >"$work/fast.toml"
+"$grancal" calibrate "$work/fast.toml" --out "$work/fast" --jobs 2 >"$work/fast.log" 2>&1 || { cat "$work/fast.log"; fail "the uninterrupted batch-2 campaign failed"; }
+sets_of() { sqlite3 "$1" "SELECT DISTINCT point, parameters FROM runs ORDER BY point"; }
+if [ "$(sets_of "$work/fast/campaign.sqlite")" != "$(sets_of "$sdb")" ]; then
+  diff <(sets_of "$work/fast/campaign.sqlite") <(sets_of "$sdb")
+  fail "batch 2: the killed-and-resumed slow campaign placed other sets than the uninterrupted fast one"
+fi
+echo "batch 2: the same $ssets sets with slow runs, a kill and a resume as with fast runs"
 
 # 2. the truth inside the 95 % region; a far point outside
 c=$("$grancal" calibrate --out "$out" --credibility rolling=0.5,static=0.6 --json) || fail "--credibility failed"

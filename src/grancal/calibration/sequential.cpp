@@ -75,8 +75,12 @@ const Posterior* SequentialDesign::posterior() {
 }
 
 bool SequentialDesign::done() const {
-  if (!pending_.empty()) return false;
-  return converged_ || proposed_ >= options_.budget;
+  if (pending() > 0) return false;
+  return proposed_ >= options_.budget || (converged_ && proposed_ >= converged_after_ + options_.batch - 1);
+}
+
+int SequentialDesign::pending() const {
+  return static_cast<int>(std::count_if(sets_.begin(), sets_.end(), [](const Set& s) { return !s.finished; }));
 }
 
 std::string SequentialDesign::stop_reason() const {
@@ -86,65 +90,94 @@ std::string SequentialDesign::stop_reason() const {
         "the 95 % credible region stopped moving (overlap >= {} for {} sets in a row, surrogate share of the variance "
         "{:.2f} <= {}) after {} parameter sets",
         options_.stable_overlap, options_.stable_sets, converged_share_, options_.max_surrogate_share, converged_after_);
-    const int more = reported_ - converged_after_;  // sets in flight then: finished, and in the answer
-    if (more == 1) reason += "; 1 more set, in flight then, was finished and is used";
-    if (more > 1) reason += fmt::format("; {} more sets, in flight then, were finished and are used", more);
+    const int more = reported_ - converged_after_;  // the batch's sets placed before then: run, and in the answer
+    if (more == 1) reason += fmt::format("; 1 more set, placed before then (batch {}), was run and is used", options_.batch);
+    if (more > 1) reason += fmt::format("; {} more sets, placed before then (batch {}), were run and are used", more, options_.batch);
     return reason;
   }
   return fmt::format("budget of {} parameter sets reached", options_.budget);
 }
 
 bool SequentialDesign::claimed(const std::vector<double>& x) const {
-  const auto same = [&](const auto& p) { return same_point(p, x); };
-  return std::any_of(pending_.begin(), pending_.end(), same) || std::any_of(reported_points_.begin(), reported_points_.end(), same);
+  return std::any_of(sets_.begin(), sets_.end(), [&](const Set& s) { return same_point(s.params, x); });
 }
 
 void SequentialDesign::resume_in_flight(const std::vector<double>& params) {
   if (params.size() != problem_.bounds.size())
     throw ParameterError("sequential design resume", fmt::format("{} parameters, expected {}", params.size(), problem_.bounds.size()));
-  if (claimed(params)) return;  // already in flight or finished: one set, not two
+  if (claimed(params)) return;  // already handed out or finished: one set, not two
   ++proposed_;
-  pending_.push_back(params);
+  sets_.push_back({params, false, {}});
 }
 
 std::optional<std::vector<double>> SequentialDesign::next() {
-  if (converged_ || proposed_ >= options_.budget) return std::nullopt;
+  if (proposed_ >= options_.budget) return std::nullopt;
+  // Converged at set t: the batch - 1 sets after it are placed from sets before t, so they run
+  // whether or not they were handed out before t finished (the same sets whatever the timing).
+  if (converged_ && proposed_ >= converged_after_ + options_.batch - 1) return std::nullopt;
   if (proposed_ < options_.initial_points) {
-    // The first start point not yet in flight or finished, matched by its parameters: a resumed
-    // store may hold any of them (a set killed before its first run was stored leaves a gap).
+    // The first start point not yet handed out or finished, matched by its parameters: a
+    // resumed store may hold any of them (a set killed before its first run was stored leaves a gap).
     for (const std::vector<double>& x : start_) {
       if (claimed(x)) continue;
       ++proposed_;
-      pending_.push_back(x);
+      sets_.push_back({x, false, {}});
       return x;
     }
   }
-  if (reported_ < options_.initial_points) return std::nullopt;  // the start design first
-  if (static_cast<int>(pending_.size()) >= options_.batch) return std::nullopt;
-  std::vector<double> x = place();
+  // set s = proposed_ + 1 is placed from exactly sets 1..from ("Batches without timing")
+  const int from = std::max(options_.initial_points, proposed_ + 1 - options_.batch);
+  if (reported_ < from) return std::nullopt;
+  std::vector<double> x = place(from);
   ++proposed_;
-  pending_.push_back(x);
+  sets_.push_back({x, false, {}});
   return x;
 }
 
-std::vector<double> SequentialDesign::place() {
-  refit();
-  if (!posterior_) {  // nothing succeeded yet: a point of a larger Latin hypercube
+std::pair<const RegimeSurrogate*, const Posterior*> SequentialDesign::fit_of_first(int sets) {
+  if (sets >= reported_) {
+    refit();
+    return {&surrogate_, posterior_ ? &*posterior_ : nullptr};
+  }
+  if (subset_sets_ != sets) {  // the same values in the same order: the fit the design had then
+    subset_posterior_.reset();
+    subset_sets_ = sets;
+    const std::size_t n = values_after_[static_cast<std::size_t>(sets) - 1];
+    if (n > 0) {
+      const std::vector<SimulatedValue> first(values_.begin(), values_.begin() + static_cast<std::ptrdiff_t>(n));
+      subset_surrogate_.fit(first, problem_.observables, options_.seed + 11);
+      PosteriorOptions po;
+      po.names = problem_.names;
+      po.bounds = problem_.bounds;
+      po.grid = options_.grid;
+      po.samples = 0;
+      subset_posterior_.emplace(subset_surrogate_, problem_.measurements, po);
+    }
+  }
+  return {&subset_surrogate_, subset_posterior_ ? &*subset_posterior_ : nullptr};
+}
+
+std::vector<double> SequentialDesign::place(int from_sets) {
+  const auto [surrogate, posterior] = fit_of_first(from_sets);
+  if (!posterior) {  // nothing succeeded yet: a point of a larger Latin hypercube
     std::vector<Factor> factors;
     for (std::size_t k = 0; k < problem_.bounds.size(); ++k)
       factors.push_back({problem_.names[k], {}, problem_.bounds[k].first, problem_.bounds[k].second});
     return latin_hypercube(factors, options_.budget, options_.seed + 1)[static_cast<std::size_t>(proposed_ % options_.budget)].values;
   }
-  const Posterior& post = *posterior_;
+  const Posterior& post = *posterior;
   std::vector<Query> queries;
   for (const MeasuredValue& m : post.measurements()) queries.push_back({m.condition, m.observable});
+  // kept away from the sets handed out after those it is placed from, finished or not
   std::vector<std::vector<double>> avoid;
-  for (const auto& p : pending_) avoid.push_back(to_unit(p));
+  for (std::size_t t = static_cast<std::size_t>(from_sets); t < sets_.size(); ++t) avoid.push_back(to_unit(sets_[t].params));
   // A set already run is not proposed again: a drum set's runs are deterministic (the base
   // case's seed, the same fill), so a second set there repeats the first to the bit.
-  std::vector<std::vector<double>> done;
-  for (const SimulatedValue& v : values_)
-    if (std::none_of(done.begin(), done.end(), [&](const auto& d) { return same_point(d, v.params); })) done.push_back(v.params);
+  const auto run_before = [&](const std::vector<double>& x) {
+    for (std::size_t t = 0; t < static_cast<std::size_t>(from_sets); ++t)
+      if (same_point(sets_[t].params, x)) return true;
+    return false;
+  };
   const double r2 = 2 * options_.spread_radius * options_.spread_radius;
   double best = -1;
   std::size_t best_node = 0;
@@ -153,8 +186,8 @@ std::vector<double> SequentialDesign::place() {
   for (std::size_t i = 0; i < post.nodes(); ++i) {
     if (!candidates[i]) continue;
     const std::vector<double> x = post.node(i);
-    if (std::any_of(done.begin(), done.end(), [&](const auto& d) { return same_point(d, x); })) continue;
-    const SurrogatePrediction p = surrogate_.predict(x, queries);
+    if (run_before(x)) continue;
+    const SurrogatePrediction p = surrogate->predict(x, queries);
     double gain = 0;
     for (std::size_t q = 0; q < queries.size(); ++q) {
       const double s2 = p.covariance(static_cast<Eigen::Index>(q), static_cast<Eigen::Index>(q));
@@ -196,15 +229,27 @@ double SequentialDesign::surrogate_share(const std::vector<bool>& region) const 
 void SequentialDesign::report(const std::vector<double>& params, const std::vector<SimulatedValue>& values) {
   if (params.size() != problem_.bounds.size())
     throw ParameterError("sequential design report", fmt::format("{} parameters, expected {}", params.size(), problem_.bounds.size()));
-  const auto it = std::find_if(pending_.begin(), pending_.end(), [&](const auto& p) { return same_point(p, params); });
-  const bool was_pending = it != pending_.end();
-  if (was_pending) pending_.erase(it);
-  else ++proposed_;  // a set from a resumed store
+  // the first unfinished set with these parameters; none: a set from a resumed store
+  auto it = std::find_if(sets_.begin(), sets_.end(), [&](const Set& s) { return !s.finished && same_point(s.params, params); });
+  if (it == sets_.end()) {
+    ++proposed_;
+    sets_.push_back({params, false, {}});
+    it = sets_.end() - 1;
+  }
+  it->finished = true;
+  it->values = values;
+  while (reported_ < static_cast<int>(sets_.size()) && sets_[static_cast<std::size_t>(reported_)].finished)
+    enter(sets_[static_cast<std::size_t>(reported_)]);
+}
+
+void SequentialDesign::enter(Set& set) {
   ++reported_;
-  reported_points_.push_back(params);
   std::size_t used = 0;
-  for (const SimulatedValue& v : values)  // observables no measurement asks for are not modelled here
+  for (const SimulatedValue& v : set.values)  // observables no measurement asks for are not modelled here
     if (v.observable < problem_.observables) values_.push_back(v), ++used;
+  set.values.clear();
+  set.values.shrink_to_fit();
+  values_after_.push_back(values_.size());
   stale_ = true;
   if (reported_ <= options_.initial_points || used == 0) return;
   ++sequential_reported_;

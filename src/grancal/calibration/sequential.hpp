@@ -8,16 +8,27 @@
 //   a(theta) = P(theta) * sum_q s_q^2(theta) / (s_q^2(theta) + u_q^2) * prod_j (1 - exp(-|theta - t_j|^2 / (2 r^2)))
 // P the node's posterior mass, s_q^2 the surrogate's variance of measurement q there (large
 // where no run is near, and across a slipping onset the classifier is unsure of), u_q the
-// measurement uncertainty; the product keeps a set away from the sets already handed out and
-// not yet finished (t_j, in the unit cube, r = 0.1), so a batch spreads out. Runs go where the
-// posterior has mass AND the surrogate is unsure, which is what moves the posterior.
-// Stopping. After every finished set past the start design the 95 % region (a set of grid
+// measurement uncertainty; the product keeps a set away from the sets handed out and not yet
+// used (t_j, in the unit cube, r = 0.1), so a batch spreads out. Runs go where the posterior
+// has mass AND the surrogate is unsure, which is what moves the posterior.
+// Batches without timing. Sets are numbered in the order they are handed out (1..initial are
+// the start design). Set s is placed from exactly sets 1..max(initial, s - batch), and kept
+// away from sets max(initial, s - batch) + 1..s - 1, whether or not those have finished by
+// then; it waits until sets 1..max(initial, s - batch) have finished. Finished sets enter the
+// posterior in their numbers' order (a set that finishes early waits for the ones before it).
+// When the design converges at set t, sets t + 1..t + batch - 1 (placed from sets before t)
+// still run and are used, handed out before t finished or not.
+// So the sets placed, the stopping point and the answer depend only on the runs' results,
+// never on which run finished first: batch = 1 is the classic one set at a time, and batch = 2
+// keeps a second set running while the first one's last speed runs, at the price of placing
+// each set without the results of the one before it.
+// Stopping. After every set past the start design enters the posterior, the 95 % region (a set of grid
 // nodes) is compared with the previous one; the design has converged when their overlap
 // (intersection over union) is >= stable_overlap for stable_sets sets in a row, the
 // surrogate's share of the variance inside the region, mean of s^2 / (s^2 + u^2) weighted by
 // posterior mass, is <= max_surrogate_share each time (the region is set by the measurements,
-// not by what the runs have not yet explored), and at least min_sequential sets were placed. A budget (parameter sets, start design included) ends it
-// in any case.
+// not by what the runs have not yet explored), and at least min_sequential sets were placed.
+// A budget (parameter sets, start design included) ends it in any case.
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -32,7 +43,7 @@ namespace grancal::calibration {
 struct SequentialOptions {
   int initial_points = 6;      // maximin Latin hypercube
   int budget = 30;             // parameter sets in all
-  int batch = 1;               // sets in flight at once (fill the workers)
+  int batch = 1;               // sets in flight at once (see "Batches without timing")
   double stable_overlap = 0.9;
   int stable_sets = 3;
   int min_sequential = 4;
@@ -56,11 +67,11 @@ class SequentialDesign {
   SequentialDesign(const SequentialDesign&) = delete;  // the posterior refers to the surrogate member
   SequentialDesign& operator=(const SequentialDesign&) = delete;
 
-  // The next set to run, or nullopt: wait (the start design is not finished, or batch sets
-  // are in flight), or done().
+  // The next set to run, or nullopt: wait (the sets it is placed from have not all finished),
+  // or done().
   std::optional<std::vector<double>> next();
   // A finished set: its simulated values (any number; none if every run failed). A set that
-  // did not come from next() (a resumed store) is welcome too.
+  // did not come from next() (a resumed store) is welcome too: it takes the next number.
   void report(const std::vector<double>& params, const std::vector<SimulatedValue>& values);
   // A set from a resumed store whose runs have not all finished: it is in flight again (counted
   // as proposed, kept away from, and not proposed a second time); report() it once finished.
@@ -68,8 +79,8 @@ class SequentialDesign {
   bool done() const;
   std::string stop_reason() const;  // "" while running
   int proposed() const { return proposed_; }
-  int reported() const { return reported_; }
-  int pending() const { return static_cast<int>(pending_.size()); }
+  int reported() const { return reported_; }  // sets in the posterior (finished, in order)
+  int pending() const;  // handed out, not finished
   void set_batch(int batch);
   double last_overlap() const { return last_overlap_; }
   double last_surrogate_share() const { return last_surrogate_share_; }
@@ -77,18 +88,26 @@ class SequentialDesign {
   const Posterior* posterior();
 
  private:
+  struct Set {
+    std::vector<double> params;
+    bool finished = false;
+    std::vector<SimulatedValue> values;  // until it enters the posterior
+  };
   void refit();
-  bool claimed(const std::vector<double>& x) const;  // in flight or reported (same parameters)
-  std::vector<double> place();
+  void enter(Set& set);  // into the posterior, in number order (report() waits for the sets before it)
+  bool claimed(const std::vector<double>& x) const;  // handed out or finished (same parameters)
+  std::vector<double> place(int from_sets);
+  // The surrogate and posterior of sets 1..sets (all in the posterior); no posterior before any value.
+  std::pair<const RegimeSurrogate*, const Posterior*> fit_of_first(int sets);
   std::vector<double> to_unit(const std::vector<double>& x) const;
   double surrogate_share(const std::vector<bool>& region) const;
 
   SequentialProblem problem_;
   SequentialOptions options_;
   std::vector<std::vector<double>> start_;
-  std::vector<SimulatedValue> values_;
-  std::vector<std::vector<double>> pending_;
-  std::vector<std::vector<double>> reported_points_;  // every reported set, with or without values
+  std::vector<Set> sets_;                       // by number - 1
+  std::vector<SimulatedValue> values_;          // of the sets in the posterior, in number order
+  std::vector<std::size_t> values_after_;       // values_.size() once set t (index t - 1) entered
   int proposed_ = 0, reported_ = 0, sequential_reported_ = 0, stable_ = 0;
   bool converged_ = false;
   double converged_share_ = 1;  // the surrogate share and the sets reported when it converged
@@ -98,6 +117,10 @@ class SequentialDesign {
   RegimeSurrogate surrogate_;
   std::optional<Posterior> posterior_;
   bool stale_ = true;
+  // the posterior of the first few sets only, for placing a set while later ones have finished
+  RegimeSurrogate subset_surrogate_;
+  std::optional<Posterior> subset_posterior_;
+  int subset_sets_ = -1;
 };
 
 }  // namespace grancal::calibration

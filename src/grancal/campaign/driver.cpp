@@ -40,6 +40,13 @@ void CampaignDriver::restore_from_store(bool retry_failed) {
     for (std::size_t c = 0; c < spec_.conditions.size(); ++c)
       if (run == run_number(r.point, c)) s.records[c] = r;
   }
+  // sets handed out whose runs had not finished: in flight, with no run yet
+  for (const StoredSet& set : store_.sets()) {
+    if (found.count(set.point)) continue;
+    SetState& s = found[set.point];
+    s.set = {set.point, set.params};
+    s.records.assign(spec_.conditions.size(), std::nullopt);
+  }
   for (auto& [point, s] : found) {
     const bool complete = std::all_of(s.records.begin(), s.records.end(), [](const auto& r) { return r.has_value(); });
     std::vector<RunRecord> recs;
@@ -60,6 +67,7 @@ bool CampaignDriver::pull_set() {
   }
   std::optional<ParameterSet> set = source_->next();
   if (!set) return false;
+  store_.record_set(set->point, set->values);  // before any of its runs: a resume finds it in flight
   SetState& s = sets_[set->point];
   s.set = *set;
   s.records.assign(spec_.conditions.size(), std::nullopt);

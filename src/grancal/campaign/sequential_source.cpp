@@ -44,7 +44,13 @@ class SequentialSource final : public PointSource {
   bool replays_incomplete() const override { return true; }
   void set_parallel(int runs_at_once) override {
     const int speeds = static_cast<int>(spec_.conditions.size());
-    const int batch = spec_.design.batch > 0 ? spec_.design.batch : std::max(1, (runs_at_once + speeds - 1) / speeds);
+    // default: the sets that fill the workers, plus one where their runs cannot keep every
+    // worker busy (5 speeds on 2 workers: the fifth run would run alone); docs/CALIBRATION.md,
+    // "Sets in flight"
+    const int workers = std::max(1, runs_at_once);
+    const int fill = std::max(1, (workers + speeds - 1) / speeds);
+    const bool uneven = (fill * speeds) % workers != 0;
+    const int batch = spec_.design.batch > 0 ? spec_.design.batch : fill + (uneven ? 1 : 0);
     design_.set_batch(batch);
     log::info("sequential design: {} parameter sets in flight at once ({} runs at once, {} speeds per set)", batch,
               runs_at_once, speeds);
@@ -71,12 +77,18 @@ class SequentialSource final : public PointSource {
     const std::vector<calibration::SimulatedValue> values = simulated_values(records);
     if (values.empty()) log::warn("sequential design: set {} has no successful run", set.point);
     for (const RunRecord& r : records) all_.push_back(r);
+    const int before = design_.reported();
     design_.report(set.values, values);
-    if (design_.reported() == spec_.design.initial_points) warn_unreached();
-    if (design_.reported() > spec_.design.initial_points)
-      log::info("sequential design: set {} done ({} of at most {}); 95 % region overlap with the previous {:.2f}, surrogate "
-                "share of its variance {:.2f}", set.point, design_.reported(), spec_.design.budget, design_.last_overlap(),
-                design_.last_surrogate_share());
+    const int after = design_.reported();
+    const int start = spec_.design.initial_points;
+    if (before < start && after >= start) warn_unreached();
+    if (after == before)
+      log::info("sequential design: set {} done; it enters the posterior once the sets handed out before it have finished",
+                set.point);
+    else if (after > start)
+      log::info("sequential design: set {} done ({} of at most {} in the posterior); 95 % region overlap with the previous "
+                "{:.2f}, surrogate share of its variance {:.2f}", set.point, after, spec_.design.budget,
+                design_.last_overlap(), design_.last_surrogate_share());
     if (design_.done()) log::info("sequential design: {}", design_.stop_reason());
   }
   // A measured angle beyond every angle the start design reached at that speed.

@@ -39,6 +39,18 @@ CREATE TABLE runs (
 );
 )sql";
 
+// Every parameter set handed out, when it was handed out (before any of its runs finished), so
+// that a resumed sequential design gets back the sets that were in flight under their numbers.
+// Added after the first schema: created on resume where missing; a read of an older database
+// finds no sets.
+constexpr const char* kSetsTable = R"sql(
+CREATE TABLE IF NOT EXISTS sets (
+  point INTEGER PRIMARY KEY,
+  parameters TEXT NOT NULL,          -- JSON object: parameter name -> value
+  handed_out_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%SZ', 'now'))
+);
+)sql";
+
 // Columns added after the first schema, with their types: a database written before them is
 // given them (NULL for its runs) when it is resumed, and read with NULLs when it is only read.
 constexpr std::pair<const char*, const char*> kLaterColumns[] = {{"curvature", "REAL"}, {"first_avalanche_deg", "REAL"}};
@@ -115,6 +127,7 @@ void set_durable_journal(sqlite3* db) {
 }
 
 bool has_column(sqlite3* db, const char* column);  // of the runs table (defined below)
+bool has_table(sqlite3* db, const char* table);
 
 // The parameter names of the meta table, checked (defined below with the other checked rows).
 std::vector<std::string> read_parameter_names(sqlite3* db, const std::filesystem::path& file);
@@ -132,6 +145,7 @@ Store Store::create(const std::filesystem::path& file, const std::string& campai
     Store building(db, tmp);
     exec(db, "BEGIN");
     exec(db, kSchema);
+    exec(db, kSetsTable);
     const std::pair<std::string, std::string> rows[] = {{"campaign_name", campaign_name},
                                                         {"definition_hash", definition_hash},
                                                         {"parameter_names", nlohmann::json(parameter_names).dump()},
@@ -168,6 +182,7 @@ Store Store::open_for_resume(const std::filesystem::path& file, const std::strin
   set_durable_journal(store.db_);
   for (const auto& [column, type] : kLaterColumns)
     if (!has_column(store.db_, column)) exec(store.db_, fmt::format("ALTER TABLE runs ADD COLUMN {} {}", column, type));
+  if (!has_table(store.db_, "sets")) exec(store.db_, kSetsTable);
   return store;
 }
 
@@ -202,6 +217,12 @@ Store::~Store() { sqlite3_close(db_); }
 
 namespace {
 
+bool has_table(sqlite3* db, const char* table) {
+  Statement s(db, "SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?1");
+  s.bind(1, std::string(table));
+  return s.step();
+}
+
 bool has_column(sqlite3* db, const char* column) {
   Statement s(db, "SELECT 1 FROM pragma_table_info('runs') WHERE name = ?1");
   s.bind(1, std::string(column));
@@ -219,8 +240,9 @@ std::vector<std::string> read_parameter_names(sqlite3* db, const std::filesystem
               "names, found '" + text.substr(0, 80) + "')");
 }
 
+// `row`: which row, for the message ("run 12", "set 3")
 std::vector<double> parameter_values(const std::string& text, const std::vector<std::string>& names,
-                                     const std::filesystem::path& file, int run) {
+                                     const std::filesystem::path& file, const std::string& row) {
   const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   std::vector<double> out;
   if (j.is_object()) {
@@ -232,9 +254,9 @@ std::vector<double> parameter_values(const std::string& text, const std::vector<
     }
     if (out.size() == names.size()) return out;
   }
-  throw Error(fmt::format("results database '{}': run {}: damaged 'parameters' column (expected a JSON object of numbers "
+  throw Error(fmt::format("results database '{}': {}: damaged 'parameters' column (expected a JSON object of numbers "
                           "named {}, found '{}')",
-                          file.string(), run, nlohmann::json(names).dump(), text.substr(0, 80)));
+                          file.string(), row, nlohmann::json(names).dump(), text.substr(0, 80)));
 }
 
 }  // namespace
@@ -293,7 +315,7 @@ std::vector<RunRecord> Store::runs() const {
     r.run = s.integer(0);
     r.point = s.integer(1);
     r.rpm = s.real(2);
-    r.params = parameter_values(s.text(3), names, file_, r.run);
+    r.params = parameter_values(s.text(3), names, file_, fmt::format("run {}", r.run));
     r.status = s.text(4);
     r.angle = {s.real(5), s.real(6), s.real(7), s.real(8), s.real(9), s.integer(10)};
     r.regime = s.text(11);
@@ -308,6 +330,30 @@ std::vector<RunRecord> Store::runs() const {
     r.curvature = s.real(20);
     r.first_avalanche_deg = s.real(21);
     out.push_back(std::move(r));
+  }
+  return out;
+}
+
+void Store::record_set(int point, const std::vector<double>& params) {
+  const std::vector<std::string> names = read_parameter_names(db_, file_);
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < params.size() && i < names.size(); ++i) j[names[i]] = params[i];
+  Statement s(db_, "INSERT OR IGNORE INTO sets (point, parameters) VALUES (?1, ?2)");
+  s.bind(1, point);
+  s.bind(2, j.dump());
+  s.step();
+}
+
+std::vector<StoredSet> Store::sets() const {
+  std::vector<StoredSet> out;
+  if (!has_table(db_, "sets")) return out;
+  const std::vector<std::string> names = read_parameter_names(db_, file_);
+  Statement s(db_, "SELECT point, parameters FROM sets ORDER BY point");
+  while (s.step()) {
+    StoredSet set;
+    set.point = s.integer(0);
+    set.params = parameter_values(s.text(1), names, file_, fmt::format("set {}", set.point));
+    out.push_back(std::move(set));
   }
   return out;
 }

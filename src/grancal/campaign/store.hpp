@@ -1,7 +1,8 @@
 #pragma once
 // The results store: DIR/campaign.sqlite. Table `runs` holds one row per finished run
 // (parameters, condition, status, angle statistics, regime, wall time, grancal version);
-// table `meta` the campaign's name, definition hash and parameter names. Each run is
+// table `sets` every parameter set handed out (number, parameters), so that a resume knows the
+// sets that were in flight; table `meta` the campaign's name, definition hash and parameter names. Each run is
 // written in its own transaction by the coordinator only, so a campaign killed at any
 // moment keeps every run that finished (WAL journal, synchronous=FULL).
 #include <cmath>
@@ -38,6 +39,11 @@ struct RunRecord {
   std::string grancal_version;
 };
 
+struct StoredSet {
+  int point = 0;
+  std::vector<double> params;
+};
+
 class Store {
  public:
   // Creates a new database (atomically: a temporary file renamed into place). Throws
@@ -60,6 +66,9 @@ class Store {
   // Inserts (or replaces, for a retried run) one run, in one transaction.
   void record(const RunRecord& run);
   std::vector<RunRecord> runs() const;
+  // A parameter set handed out (kept if it is there already), in its own statement.
+  void record_set(int point, const std::vector<double>& params);
+  std::vector<StoredSet> sets() const;  // by number; none in a database written before the table
   std::vector<std::string> parameter_names() const;
   std::string campaign_name() const;
   const std::filesystem::path& file() const { return file_; }

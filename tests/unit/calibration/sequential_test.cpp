@@ -109,7 +109,7 @@ TwinResult run_twin(double mu_r, double mu, std::uint64_t seed) {
 }
 
 // A converged stop states the state at convergence: its surrogate share within the rule's
-// bound, and the sets then in flight (finished afterwards, in the answer) counted apart, so
+// bound, and the batch's sets placed before then (run afterwards, in the answer) counted apart, so
 // that the sets add up to those reported. (The last set in flight's own share may exceed the
 // bound; before 2026-12-22 the message printed that one.)
 void expect_stop_reason_of_its_state(const TwinResult& r, const char* what) {
@@ -124,8 +124,8 @@ void expect_stop_reason_of_its_state(const TwinResult& r, const char* what) {
   }
   EXPECT_LE(share, bound) << what << ": " << r.stop;
   EXPECT_EQ(after + more, r.sets) << what << ": " << r.stop;
-  // run_twin keeps two sets in flight and finishes the oldest first: when it converged, the
-  // other one was in flight
+  // run_twin keeps batch 2: the one set placed before convergence from the sets before it is
+  // run and counted apart
   EXPECT_EQ(more, 1) << what << ": " << r.stop;
 }
 
@@ -249,6 +249,65 @@ TEST(SequentialDesign, AResumedSetInFlightIsNeitherProposedAgainNorForgotten) {
   ASSERT_TRUE(placed.has_value());
   for (const auto& x : start) EXPECT_NE(*placed, x);
   EXPECT_EQ(d.proposed(), 7);
+}
+
+// Batches without timing: with sets in flight, which one finishes first must not change what
+// the design places, when it stops or what it answers. Each set's "runs" are drawn when it is
+// handed out (from its own number), then the sets in flight finish oldest first, newest
+// first, or in a shuffled order; all three give the same sets, stop and posterior.
+struct OrderRun {
+  std::vector<std::vector<double>> proposed;
+  std::string stop;
+  double credibility = 1;
+};
+
+enum class FinishOrder { oldest_first, newest_first, shuffled };
+
+OrderRun run_in_order(int batch, FinishOrder order) {
+  SequentialProblem problem;
+  problem.names = {"mu_r", "mu"};
+  problem.bounds = {{0.0, 1.0}, {0.0, 1.0}};
+  for (double rpm : speeds) problem.measurements.push_back({rpm, 0, slipping_drum_angle(0.5, 0.36, rpm), measured_u, 1.0});
+  SequentialOptions options;
+  options.seed = 4;
+  options.batch = batch;
+  SequentialDesign design(problem, options);
+  OrderRun r;
+  Random shuffle(99);
+  std::vector<std::pair<std::vector<double>, std::vector<SimulatedValue>>> running;
+  while (!design.done()) {
+    while (auto x = design.next()) {
+      Random rng(1000 + r.proposed.size());
+      std::vector<SimulatedValue> values;
+      for (double rpm : speeds) values.push_back(simulate(*x, rpm, run_noise, rng, static_cast<int>(r.proposed.size())));
+      r.proposed.push_back(*x);
+      running.emplace_back(*x, values);
+    }
+    if (running.empty()) break;
+    std::size_t k = 0;
+    if (order == FinishOrder::newest_first) k = running.size() - 1;
+    if (order == FinishOrder::shuffled) k = static_cast<std::size_t>(shuffle.next() % running.size());
+    design.report(running[k].first, running[k].second);
+    running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+  }
+  r.stop = design.stop_reason();
+  if (const Posterior* post = design.posterior()) r.credibility = post->credibility({0.5, 0.36});
+  return r;
+}
+
+TEST(SequentialDesign, BatchesPlaceTheSameSetsWhicheverSetFinishesFirst) {
+  for (int batch : {2, 3}) {
+    const OrderRun oldest = run_in_order(batch, FinishOrder::oldest_first);
+    ASSERT_GT(oldest.proposed.size(), 8u);  // past the start design
+    for (FinishOrder order : {FinishOrder::newest_first, FinishOrder::shuffled}) {
+      const OrderRun other = run_in_order(batch, order);
+      EXPECT_EQ(other.proposed, oldest.proposed) << "batch " << batch;
+      EXPECT_EQ(other.stop, oldest.stop) << "batch " << batch;
+      EXPECT_EQ(other.credibility, oldest.credibility) << "batch " << batch;
+    }
+    std::printf("[order] batch %d: %zu sets, credibility of the truth %.3f; %s\n", batch, oldest.proposed.size(),
+                oldest.credibility, oldest.stop.c_str());
+  }
 }
 
 }  // namespace

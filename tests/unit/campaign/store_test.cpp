@@ -105,6 +105,36 @@ TEST(Store, ADatabaseFromBeforeTheCurvatureColumnIsReadAndResumed) {
   EXPECT_DOUBLE_EQ(runs[1].curvature, 0.01);
 }
 
+// The sets handed out are kept by number with their parameters to full precision, once each;
+// a database from before the table reads no sets, and gets the table when it is resumed.
+TEST(Store, KeepsTheSetsHandedOutAndGivesAnOlderDatabaseTheTable) {
+  ScratchDir dir("store-sets");
+  const auto file = dir.path() / "c.sqlite";
+  {
+    Store s = Store::create(file, "unit", "abc", {"rolling", "static"});
+    s.record_set(2, {0.18419932934810357, 0.33671953233980495});
+    s.record_set(1, {0.959, 0.159});
+    s.record_set(2, {0.5, 0.5});  // already there: kept as it was
+    const std::vector<StoredSet> sets = s.sets();
+    ASSERT_EQ(sets.size(), 2u);
+    EXPECT_EQ(sets[0].point, 1);
+    EXPECT_EQ(sets[1].point, 2);
+    EXPECT_EQ(sets[1].params, (std::vector<double>{0.18419932934810357, 0.33671953233980495}));
+  }
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(file.c_str(), &db), SQLITE_OK);
+    ASSERT_EQ(sqlite3_exec(db, "DROP TABLE sets", nullptr, nullptr, nullptr), SQLITE_OK) << sqlite3_errmsg(db);
+    sqlite3_close(db);
+  }
+  EXPECT_TRUE(Store::open_read_only(file).sets().empty());
+  Store resumed = Store::open_for_resume(file, "abc");
+  EXPECT_TRUE(resumed.sets().empty());
+  resumed.record_set(3, {0.25, 0.75});
+  ASSERT_EQ(resumed.sets().size(), 1u);
+  EXPECT_EQ(resumed.sets()[0].point, 3);
+}
+
 // A run that never became steady: its summary.json has "steady_from_s": null. It is a
 // finished run (status ok), stored with a NULL steady_from_s that reads back as NaN.
 TEST(Store, ARunThatNeverBecameSteadyIsRecordedAsOk) {
