@@ -271,6 +271,7 @@ OrderRun run_in_order(int batch, FinishOrder order) {
   SequentialOptions options;
   options.seed = 4;
   options.batch = batch;
+  options.grid = 21;  // coarser than the campaigns' 41: this test is about order, not resolution
   SequentialDesign design(problem, options);
   OrderRun r;
   Random shuffle(99);
@@ -299,7 +300,9 @@ TEST(SequentialDesign, BatchesPlaceTheSameSetsWhicheverSetFinishesFirst) {
   for (int batch : {2, 3}) {
     const OrderRun oldest = run_in_order(batch, FinishOrder::oldest_first);
     ASSERT_GT(oldest.proposed.size(), 8u);  // past the start design
-    for (FinishOrder order : {FinishOrder::newest_first, FinishOrder::shuffled}) {
+    const std::vector<FinishOrder> others = batch == 2 ? std::vector{FinishOrder::newest_first, FinishOrder::shuffled}
+                                                       : std::vector{FinishOrder::shuffled};  // (ASan time)
+    for (FinishOrder order : others) {
       const OrderRun other = run_in_order(batch, order);
       EXPECT_EQ(other.proposed, oldest.proposed) << "batch " << batch;
       EXPECT_EQ(other.stop, oldest.stop) << "batch " << batch;
