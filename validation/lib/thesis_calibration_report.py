@@ -65,13 +65,19 @@ def status(d):
           f"{sum(r[9] or 0 for r in rows) / 3600:.1f} run-hours")
     print("| set | rolling, static | " + " | ".join(f"{s:g} rpm" for s in speeds) + " |")
     print("|---|---|" + "---|" * len(speeds))
+    # sets handed out whose runs have not finished (the store's `sets` table, 2026-12-22 on)
+    db = sqlite3.connect(f"file:{Path(d) / 'campaign.sqlite'}?mode=ro", uri=True)
+    if db.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'sets'").fetchone():
+        for point, params in db.execute("SELECT point, parameters FROM sets"):
+            sets.setdefault(point, (json.loads(params), []))
+    db.close()
     for point, (params, runs) in sorted(sets.items()):
         by_rpm = {r[0]: r for r in runs}
         cells = []
         for s in speeds:
             r = by_rpm.get(s)
             if r is None:
-                cells.append("-")
+                cells.append("-" if runs else "(in flight)")
             elif r[1] != "ok":
                 cells.append(f"failed: {r[7]}")
             else:
