@@ -3,7 +3,8 @@
 # campaign stops within its budget, the truth lies inside the 95 % credible region
 # (--credibility), the console says what is pinned; a second process on the running
 # campaign's folder is refused; a SIGKILL in the middle and --resume lose and repeat
-# nothing, also when the kill leaves a start set half done; bad input is refused before any
+# nothing, also when the kill leaves a start set half done; two sets in flight place the same
+# sets whatever the timing; screening runs far sets at one speed; bad input is refused before any
 # run (a budget below the start design, bounds that exclude every stored run, bad
 # --credibility points).
 # Usage: bash calibrate_sequential.sh <grancal> <repo-root>
@@ -95,6 +96,21 @@ if [ "$(sets_of "$work/fast/campaign.sqlite")" != "$(sets_of "$sdb")" ]; then
   fail "batch 2: the killed-and-resumed slow campaign placed other sets than the uninterrupted fast one"
 fi
 echo "batch 2: the same $ssets sets with slow runs, a kill and a resume as with fast runs"
+
+# 1d. screening at 30 rpm with 3 deg: sets far from 46.5 deg there run that speed alone, the
+# others both speeds; the truth stays inside the 95 % region
+sed -e 's|^kind = "sequential"|kind = "sequential"\nscreen_deg = 3.0\nscreen_rpm = 30|' "$campaign" >"$work/screen.toml"
+"$grancal" calibrate "$work/screen.toml" --out "$work/screen" --jobs 2 >"$work/screen.log" 2>&1 || { cat "$work/screen.log"; fail "the screening campaign failed"; }
+qdb=$work/screen/campaign.sqlite
+one=$(sqlite3 "$qdb" "SELECT count(*) FROM (SELECT point FROM runs GROUP BY point HAVING count(*) = 1 AND max(condition_rpm) = 30 AND abs(max(angle_mean) - 46.5) > 3)")
+two=$(sqlite3 "$qdb" "SELECT count(*) FROM (SELECT point FROM runs GROUP BY point HAVING count(*) = 2)")
+all=$(sqlite3 "$qdb" "SELECT count(DISTINCT point) FROM runs")
+[ "$one" -ge 1 ] && [ "$two" -ge 1 ] && [ $((one + two)) = "$all" ] \
+  || { sqlite3 "$qdb" "SELECT point, condition_rpm, angle_mean FROM runs ORDER BY run"; fail "screening: $one screened-out and $two full sets of $all"; }
+grep -q "screened out at 30 rpm" "$work/screen.log" || { cat "$work/screen.log"; fail "screening: no screened-out set on the console"; }
+c=$("$grancal" calibrate --out "$work/screen" --credibility rolling=0.5,static=0.6 --json) || fail "--credibility (screening) failed"
+python3 -c "import json,sys; c=json.loads(sys.argv[1])['credibility']; sys.exit(0 if c < 0.95 else 1)" "$c" || fail "screening: truth outside the 95 % region: $c"
+echo "screening: $one of $all sets screened out (one run each), $two with both speeds; truth credibility $c"
 
 # 2. the truth inside the 95 % region; a far point outside
 c=$("$grancal" calibrate --out "$out" --credibility rolling=0.5,static=0.6 --json) || fail "--credibility failed"

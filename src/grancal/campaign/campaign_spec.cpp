@@ -1,6 +1,7 @@
 #include "grancal/campaign/campaign_spec.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
@@ -186,6 +187,11 @@ Design read_design(const toml::table* t, const std::string& file) {
     d.batch = r.integer("batch", 0);
     d.stable_overlap = r.number("stable_overlap", d.stable_overlap);
     d.stable_sets = r.integer("stable_sets", d.stable_sets);
+    d.screen_deg = r.number("screen_deg", 0.0);
+    d.screen_rpm = r.number("screen_rpm");
+    if (!(d.screen_deg >= 0.0)) throw InputError(r.where(), "design.screen_deg must be >= 0 (degrees; 0 = no screening)");
+    if (d.screen_rpm && d.screen_deg == 0.0)
+      throw InputError(r.where(), "design.screen_rpm is given but screen_deg is not: set screen_deg (degrees) to screen");
   }
   r.reject_unknown();
   if (d.kind == DesignKind::sequential) {
@@ -416,6 +422,19 @@ CampaignSpec load_campaign(const std::filesystem::path& file) {
   s.answer = read_answer(top.subtable("answer"), fname);
   top.reject_unknown();
   check_whole(s, {fname, 1, 0});
+  if (s.design.screen_deg > 0.0) {
+    const SourceLocation at = top.subtable("design") ? top.where(*top.subtable("design")) : SourceLocation{fname, 1, 0};
+    std::vector<double> speeds;
+    for (const Condition& c : s.conditions) speeds.push_back(c.rpm);
+    std::sort(speeds.begin(), speeds.end());
+    if (!s.design.screen_rpm) s.design.screen_rpm = speeds[(speeds.size() - 1) / 2];
+    if (std::find(speeds.begin(), speeds.end(), *s.design.screen_rpm) == speeds.end())
+      throw InputError(at, fmt::format("design.screen_rpm = {} is none of the conditions' speeds ({})", *s.design.screen_rpm,
+                                       fmt::join(speeds, ", ")));
+    if (speeds.size() < 2) throw InputError(at, "design.screen_deg needs at least two conditions (one to screen with)");
+    if (s.experiment.speed_ladder)
+      throw InputError(at, "design.screen_deg runs the screening speed alone first; it cannot with experiment.speed_ladder");
+  }
   return s;
 }
 

@@ -38,6 +38,11 @@ struct Design {
   int batch = 0;
   double stable_overlap = 0.9;
   int stable_sets = 3;
+  // sequential: screening (docs/CALIBRATION.md, "Screening"). A set runs its screening speed
+  // first and its other speeds only if the angle there lies within screen_deg of the measured
+  // one; 0 = off. screen_rpm: one of the conditions' speeds (default: their median).
+  double screen_deg = 0.0;
+  std::optional<double> screen_rpm;
 };
 
 // The observables a run gives and a condition may measure (indices into observable_names()).

@@ -1,6 +1,7 @@
 #include "grancal/campaign/driver.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "grancal/core/error.hpp"
 #include "grancal/core/log.hpp"
@@ -10,7 +11,7 @@ namespace grancal::campaign {
 CampaignDriver::CampaignDriver(const CampaignSpec& spec, Store& store, std::filesystem::path out, bool retry_failed)
     : spec_(spec), store_(store), out_(std::move(out)), source_(make_point_source(spec)) {
   restore_from_store(retry_failed);
-  progress_.total = source_->planned() * static_cast<int>(spec_.conditions.size());
+  progress_.total = source_->planned() * static_cast<int>(spec_.conditions.size()) - not_run_;
   if (spec_.experiment.reuse_beds)
     log::info("settled beds are reused: one fill per parameter set, shared by its {} speeds (the fill does not depend on "
               "the drum speed)", spec_.conditions.size());
@@ -48,11 +49,12 @@ void CampaignDriver::restore_from_store(bool retry_failed) {
     s.records.assign(spec_.conditions.size(), std::nullopt);
   }
   for (auto& [point, s] : found) {
-    const bool complete = std::all_of(s.records.begin(), s.records.end(), [](const auto& r) { return r.has_value(); });
+    const bool complete = set_complete(s);
     std::vector<RunRecord> recs;
     for (const auto& r : s.records) if (r) recs.push_back(*r);
     if (!source_->restore(s.set, recs, complete)) continue;
     s.evaluated = complete;
+    if (complete) not_run_ += static_cast<int>(s.records.size() - recs.size());  // a screened-out set's other speeds
     if (!complete) resumed_sets_.push_back(point);
     sets_.emplace(point, std::move(s));
   }
@@ -96,13 +98,32 @@ Job CampaignDriver::make_job(JobKind kind, const SetState& s, std::size_t condit
   return job;
 }
 
+std::optional<std::size_t> CampaignDriver::screening_condition() const {
+  if (!(spec_.design.screen_deg > 0.0) || !spec_.design.screen_rpm) return std::nullopt;
+  for (std::size_t c = 0; c < spec_.conditions.size(); ++c)
+    if (spec_.conditions[c].rpm == *spec_.design.screen_rpm) return c;
+  return std::nullopt;
+}
+
+bool CampaignDriver::screened_out(const SetState& s) const {
+  const std::optional<std::size_t> c = screening_condition();
+  if (!c || !s.records[*c] || s.records[*c]->status != "ok") return false;
+  return std::fabs(s.records[*c]->angle.mean - spec_.conditions[*c].angle_deg) > spec_.design.screen_deg;
+}
+
+bool CampaignDriver::set_complete(const SetState& s) const {
+  return screened_out(s) || std::all_of(s.records.begin(), s.records.end(), [](const auto& r) { return r.has_value(); });
+}
+
 void CampaignDriver::schedule(SetState& s) {
   std::vector<std::size_t> missing;
   for (std::size_t c = 0; c < s.records.size(); ++c) if (!s.records[c]) missing.push_back(c);
-  if (missing.empty()) {
+  if (missing.empty() || screened_out(s)) {
     check_evaluated(s);
     return;
   }
+  // screening: the screening speed alone first; the others once it has passed (record_run)
+  if (const std::optional<std::size_t> c = screening_condition(); c && !s.records[*c]) missing = {*c};
   if (spec_.experiment.reuse_beds && !s.bed_ready && std::filesystem::exists(bed_file(out_, s.set.point))) {
     const std::string why_not = bed_mismatch(make_job(JobKind::settle, s, 0, false));
     if (why_not.empty()) {
@@ -202,16 +223,28 @@ void CampaignDriver::record_run(SetState& s, std::size_t condition, RunRecord re
     log::warn("run {} (set {}, {} rpm) failed: {}", record.run, record.point, record.rpm, record.message);
   }
   s.records[condition] = std::move(record);
+  const std::optional<std::size_t> screen = screening_condition();
+  if (screen && condition == *screen) {
+    const Condition& c = spec_.conditions[condition];
+    const RunRecord& r = *s.records[condition];
+    if (screened_out(s))
+      log::info("set {}: screened out at {} rpm: {:.2f} deg against the measured {} (more than {} deg off); its other "
+                "{} speeds are not run", s.set.point, c.rpm, r.angle.mean, c.angle_deg, spec_.design.screen_deg,
+                s.records.size() - 1);
+    else
+      schedule(s);  // passed (or failed): the other speeds
+  }
   check_evaluated(s);
   if (on_recorded_) on_recorded_();
 }
 
 void CampaignDriver::check_evaluated(SetState& s) {
   if (s.evaluated) return;
-  if (!std::all_of(s.records.begin(), s.records.end(), [](const auto& r) { return r.has_value(); })) return;
+  if (!set_complete(s)) return;
   s.evaluated = true;
   std::vector<RunRecord> recs;
-  for (const auto& r : s.records) recs.push_back(*r);
+  for (const auto& r : s.records) if (r) recs.push_back(*r);
+  progress_.total -= static_cast<int>(s.records.size() - recs.size());  // runs a screened-out set does not make
   source_->evaluated(s.set, recs);
 }
 

@@ -61,6 +61,12 @@ class CampaignDriver {
   Job make_ladder_job(const SetState& state, const std::vector<std::size_t>& missing, const std::vector<double>& rpms) const;
   void record_run(SetState& state, std::size_t condition, RunRecord record);
   void check_evaluated(SetState& state);
+  // Screening (design.screen_deg): the condition a set runs first; nullopt without screening.
+  std::optional<std::size_t> screening_condition() const;
+  // Its screening run is stored and missed the measured angle by more than screen_deg: the set
+  // is complete with that run alone (a failed run does not screen a set out).
+  bool screened_out(const SetState& state) const;
+  bool set_complete(const SetState& state) const;  // every speed stored, or screened out
   void restore_from_store(bool retry_failed);
 
   const CampaignSpec& spec_;
@@ -73,6 +79,7 @@ class CampaignDriver {
   std::map<int, RunRecord> stored_;      // finished runs found in the store
   int in_flight_ = 0;
   int beds_saved_ = 0;
+  int not_run_ = 0;                      // runs of screened-out sets found on resume (not in the total)
   Progress progress_;
   std::function<void()> on_recorded_;
 };

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+#include <map>
 #include <set>
 
 #include "grancal/campaign/executor.hpp"
+#include "grancal/core/error.hpp"
 #include "test_util.hpp"
 
 namespace grancal::campaign {
@@ -167,6 +171,124 @@ TEST(CampaignDriver, ResumeRunsOnlyWhatIsMissing) {
   const std::vector<RunRecord> all = store.runs();
   ASSERT_EQ(all.size(), 50u);
   for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i].run, static_cast<int>(i) + 1);  // no loss, no duplicate
+}
+
+// Screening (design.screen_deg): a set runs its screening speed (the median, 20 rpm) first and
+// its other speeds only if the angle there lies within 3 deg of the measured one; a resume
+// neither reruns a screened-out set nor forgets one that passed.
+const char* screening_campaign = R"(
+[campaign]
+name = "screen"
+seed = 3
+[experiment]
+kind = "synthetic"
+[experiment.synthetic]
+angle = "20 + 15*static + 5*rolling + 0.1*rpm"
+[[parameter]]
+name = "rolling"
+key = "materials.pair.particle.particle.mu_r"
+bounds = [0.0, 1.0]
+[[parameter]]
+name = "static"
+key = "materials.pair.particle.particle.mu"
+bounds = [0.0, 1.0]
+[design]
+kind = "sequential"
+initial_points = 6
+budget = 10
+screen_deg = 3.0
+[[condition]]
+rpm = 10
+angle_deg = 31.0
+uncertainty_deg = 0.5
+[[condition]]
+rpm = 30
+angle_deg = 33.0
+uncertainty_deg = 0.5
+[[condition]]
+rpm = 20
+angle_deg = 32.0
+uncertainty_deg = 0.5
+)";
+
+TEST(CampaignDriver, AScreenedOutSetRunsOnlyItsScreeningSpeed) {
+  ScratchDir dir("driver-screen");
+  const CampaignSpec spec = load_campaign(dir.write("c.toml", screening_campaign));
+  ASSERT_TRUE(spec.design.screen_rpm.has_value());
+  EXPECT_EQ(*spec.design.screen_rpm, 20.0);  // the median of 10, 30, 20
+  std::set<int> killed_after;
+  {
+    Store store = Store::create(dir.path() / "c.sqlite", spec.name, definition_hash(spec), spec.parameter_names());
+    CampaignDriver d(spec, store, dir.path(), false);
+    d.set_parallel(2);
+    drive(d, 2, 9);  // "killed" after 9 runs
+  }
+  Store store = Store::open_for_resume(dir.path() / "c.sqlite", definition_hash(spec));
+  CampaignDriver d(spec, store, dir.path(), false);
+  d.set_parallel(2);
+  const std::vector<RunRecord> before = store.runs();
+  const DriveLog log = drive(d, 2);
+  EXPECT_TRUE(d.complete());
+  std::map<int, std::vector<RunRecord>> by_set;
+  for (const RunRecord& r : store.runs()) by_set[r.point].push_back(r);
+  int screened = 0, passed = 0;
+  for (const auto& [point, runs] : by_set) {
+    const auto at20 = std::find_if(runs.begin(), runs.end(), [](const RunRecord& r) { return r.rpm == 20; });
+    ASSERT_NE(at20, runs.end()) << "set " << point << " has no run at the screening speed";
+    const bool out = std::fabs(at20->angle.mean - 32.0) > 3.0;
+    EXPECT_EQ(runs.size(), out ? 1u : 3u) << "set " << point << " at 20 rpm: " << at20->angle.mean;
+    (out ? screened : passed) += 1;
+  }
+  int screened_before = 0;
+  for (const RunRecord& r : before) screened_before += r.rpm == 20 && std::fabs(r.angle.mean - 32.0) > 3.0 ? 1 : 0;
+  std::printf("[screen] %d sets screened out, %d passed; %d runs and %d screened-out sets before the kill\n", screened,
+              passed, static_cast<int>(before.size()), screened_before);
+  EXPECT_GE(screened, 1);
+  EXPECT_GE(passed, 1);
+  EXPECT_GE(screened_before, 1);  // so that the resume has one not to rerun
+  EXPECT_EQ(static_cast<int>(by_set.size()), 10);  // the budget: a screened-out set counts as a set
+  // every set's first run is its screening run, this session and before
+  std::map<int, double> first_rpm;
+  for (const RunRecord& r : before) first_rpm.emplace(r.point, r.rpm);
+  for (const Job& j : log.started) {
+    if (j.kind == JobKind::run) first_rpm.emplace(j.point, j.rpm);
+  }
+  for (const auto& [point, rpm] : first_rpm) {
+    bool stored_before = false;
+    for (const RunRecord& r : before) stored_before = stored_before || r.point == point;
+    if (!stored_before) {
+      EXPECT_EQ(rpm, 20.0) << "set " << point << " started at " << rpm << " rpm";
+    }
+  }
+  // nothing of a set screened out before the "kill" ran again
+  for (const Job& j : log.started) {
+    for (const RunRecord& r : before) {
+      if (r.point == j.point && r.rpm == 20 && std::fabs(r.angle.mean - 32.0) > 3.0) {
+        EXPECT_NE(j.kind, JobKind::run) << "set " << j.point << " was screened out before the kill and ran again";
+      }
+    }
+  }
+  EXPECT_EQ(d.progress().total, d.progress().done + d.progress().failed);  // the total counts no screened-out runs
+}
+
+TEST(CampaignSpec, ScreeningIsCheckedWhenTheCampaignIsRead) {
+  ScratchDir dir("spec-screen");
+  const std::string text = screening_campaign;
+  const auto refused = [&](const std::string& from, const std::string& to, const std::string& says) {
+    std::string t = text;
+    t.replace(t.find(from), from.size(), to);
+    try {
+      (void)load_campaign(dir.write("bad.toml", t));
+      ADD_FAILURE() << "accepted: " << to;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(says), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.toml"), std::string::npos) << e.what();
+    }
+  };
+  refused("screen_deg = 3.0", "screen_deg = 3.0\nscreen_rpm = 25", "none of the conditions' speeds");
+  refused("screen_deg = 3.0", "screen_deg = -1", "screen_deg must be >= 0");
+  refused("screen_deg = 3.0", "screen_rpm = 20", "screen_deg is not");
+  refused("kind = \"sequential\"", "kind = \"latin_hypercube\"\npoints = 4", "screen_deg");
 }
 
 TEST(CampaignDriver, FailedFillMarksItsRunsFailed) {
