@@ -227,10 +227,10 @@ void CampaignDriver::record_run(SetState& s, std::size_t condition, RunRecord re
   if (screen && condition == *screen) {
     const Condition& c = spec_.conditions[condition];
     const RunRecord& r = *s.records[condition];
+    const auto not_run = std::count_if(s.records.begin(), s.records.end(), [](const auto& x) { return !x.has_value(); });
     if (screened_out(s))
       log::info("set {}: screened out at {} rpm: {:.2f} deg against the measured {} (more than {} deg off); its other "
-                "{} speeds are not run", s.set.point, c.rpm, r.angle.mean, c.angle_deg, spec_.design.screen_deg,
-                s.records.size() - 1);
+                "{} speed(s) are not run", s.set.point, c.rpm, r.angle.mean, c.angle_deg, spec_.design.screen_deg, not_run);
     else
       schedule(s);  // passed (or failed): the other speeds
   }
