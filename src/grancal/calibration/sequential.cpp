@@ -55,18 +55,23 @@ std::vector<double> SequentialDesign::to_unit(const std::vector<double>& x) cons
   return u;
 }
 
-void SequentialDesign::refit() {
-  if (!stale_) return;
-  posterior_.reset();
-  stale_ = false;
-  if (values_.empty()) return;
-  surrogate_.fit(values_, problem_.observables, options_.seed + 11);
+void SequentialDesign::fit(const std::vector<SimulatedValue>& values, RegimeSurrogate& surrogate,
+                           std::optional<Posterior>& posterior) const {
+  posterior.reset();
+  if (values.empty()) return;
+  surrogate.fit(values, problem_.observables, options_.seed + 11);
   PosteriorOptions po;
   po.names = problem_.names;
   po.bounds = problem_.bounds;
   po.grid = options_.grid;
   po.samples = 0;
-  posterior_.emplace(surrogate_, problem_.measurements, po);
+  posterior.emplace(surrogate, problem_.measurements, po);
+}
+
+void SequentialDesign::refit() {
+  if (!stale_) return;
+  stale_ = false;
+  fit(values_, surrogate_, posterior_);
 }
 
 const Posterior* SequentialDesign::posterior() {
@@ -140,19 +145,9 @@ std::pair<const RegimeSurrogate*, const Posterior*> SequentialDesign::fit_of_fir
     return {&surrogate_, posterior_ ? &*posterior_ : nullptr};
   }
   if (subset_sets_ != sets) {  // the same values in the same order: the fit the design had then
-    subset_posterior_.reset();
     subset_sets_ = sets;
-    const std::size_t n = values_after_[static_cast<std::size_t>(sets) - 1];
-    if (n > 0) {
-      const std::vector<SimulatedValue> first(values_.begin(), values_.begin() + static_cast<std::ptrdiff_t>(n));
-      subset_surrogate_.fit(first, problem_.observables, options_.seed + 11);
-      PosteriorOptions po;
-      po.names = problem_.names;
-      po.bounds = problem_.bounds;
-      po.grid = options_.grid;
-      po.samples = 0;
-      subset_posterior_.emplace(subset_surrogate_, problem_.measurements, po);
-    }
+    const auto n = static_cast<std::ptrdiff_t>(values_after_[static_cast<std::size_t>(sets) - 1]);
+    fit({values_.begin(), values_.begin() + n}, subset_surrogate_, subset_posterior_);
   }
   return {&subset_surrogate_, subset_posterior_ ? &*subset_posterior_ : nullptr};
 }

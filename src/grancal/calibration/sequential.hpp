@@ -93,6 +93,8 @@ class SequentialDesign {
     bool finished = false;
     std::vector<SimulatedValue> values;  // until it enters the posterior
   };
+  // surrogate and posterior through values (no posterior without a value)
+  void fit(const std::vector<SimulatedValue>& values, RegimeSurrogate& surrogate, std::optional<Posterior>& posterior) const;
   void refit();
   void enter(Set& set);  // into the posterior, in number order (report() waits for the sets before it)
   bool claimed(const std::vector<double>& x) const;  // handed out or finished (same parameters)
