@@ -1,5 +1,7 @@
 #include "grancal/campaign/driver.hpp"
 
+#include <fmt/ranges.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -58,6 +60,8 @@ void CampaignDriver::restore_from_store(bool retry_failed) {
     if (!complete) resumed_sets_.push_back(point);
     sets_.emplace(point, std::move(s));
   }
+  if (!resumed_sets_.empty())
+    log::info("resume: set(s) {} were in flight; what they lack runs first", fmt::join(resumed_sets_, ", "));
 }
 
 bool CampaignDriver::pull_set() {
