@@ -192,13 +192,18 @@ TEST(SequentialDesign, RefusesABudgetSmallerThanTheStartDesign) {
 
 // The start design is handed out at once, then nothing until it has finished; a resumed set
 // (reported without next()) counts toward the budget.
-TEST(SequentialDesign, WaitsForTheStartDesignAndCountsResumedSets) {
-  SequentialProblem p{{"mu_r", "mu"}, {{0, 1}, {0, 1}}, {{30, 0, 45, 1, 1}}, 1};
+// One measured angle (45 deg at 30 rpm) over the unit box; one set at a time.
+const SequentialProblem one_speed{{"mu_r", "mu"}, {{0, 1}, {0, 1}}, {{30, 0, 45, 1, 1}}, 1};
+SequentialOptions one_at_a_time(int initial_points, int budget) {
   SequentialOptions o;
-  o.initial_points = 4;
-  o.budget = 6;
+  o.initial_points = initial_points;
+  o.budget = budget;
   o.batch = 1;
-  SequentialDesign d(p, o);
+  return o;
+}
+
+TEST(SequentialDesign, WaitsForTheStartDesignAndCountsResumedSets) {
+  SequentialDesign d(one_speed, one_at_a_time(4, 6));
   d.report({0.5, 0.5}, {});  // from a store: counts as a set
   std::vector<std::vector<double>> got;
   while (auto x = d.next()) got.push_back(*x);
@@ -216,20 +221,16 @@ TEST(SequentialDesign, WaitsForTheStartDesignAndCountsResumedSets) {
 // set 2's point comes back (matched by parameters, not by how many sets were stored); the six
 // start points are handed out once each, and the design waits for set 3 before placing.
 TEST(SequentialDesign, AResumedSetInFlightIsNeitherProposedAgainNorForgotten) {
-  SequentialProblem p{{"mu_r", "mu"}, {{0, 1}, {0, 1}}, {{30, 0, 45, 1, 1}}, 1};
-  SequentialOptions o;
-  o.initial_points = 6;
-  o.budget = 10;
-  o.batch = 1;
+  const SequentialOptions o = one_at_a_time(6, 10);
   std::vector<std::vector<double>> start;
   {
-    SequentialDesign first(p, o);
+    SequentialDesign first(one_speed, o);
     while (auto x = first.next()) start.push_back(*x);
   }
   ASSERT_EQ(start.size(), 6u);
   Random rng(2);
   int run = 0;
-  SequentialDesign d(p, o);
+  SequentialDesign d(one_speed, o);
   d.report(start[0], {simulate(start[0], 30, 0.3, rng, ++run)});
   d.resume_in_flight(start[2]);
   d.resume_in_flight(start[2]);  // twice: still one set
