@@ -259,12 +259,19 @@ std::vector<double> parameter_values(const std::string& text, const std::vector<
                           file.string(), row, nlohmann::json(names).dump(), text.substr(0, 80)));
 }
 
+// The 'parameters' column: a JSON object of the values by the meta row's names (the reverse
+// of parameter_values).
+std::string parameters_text(sqlite3* db, const std::filesystem::path& file, const std::vector<double>& values) {
+  const std::vector<std::string> names = read_parameter_names(db, file);
+  nlohmann::json j = nlohmann::json::object();
+  for (std::size_t i = 0; i < values.size() && i < names.size(); ++i) j[names[i]] = values[i];
+  return j.dump();
+}
+
 }  // namespace
 
 void Store::record(const RunRecord& r) {
-  const std::vector<std::string> names = read_parameter_names(db_, file_);
-  nlohmann::json params = nlohmann::json::object();
-  for (std::size_t i = 0; i < r.params.size() && i < names.size(); ++i) params[names[i]] = r.params[i];
+  const std::string params = parameters_text(db_, file_, r.params);
   exec(db_, "BEGIN IMMEDIATE");
   try {
     Statement s(db_, R"sql(INSERT OR REPLACE INTO runs (run, point, condition_rpm, parameters, status,
@@ -274,7 +281,7 @@ void Store::record(const RunRecord& r) {
     s.bind(1, r.run);
     s.bind(2, r.point);
     s.bind(3, r.rpm);
-    s.bind(4, params.dump());
+    s.bind(4, params);
     s.bind(5, r.status);
     s.bind(6, r.angle.mean);
     s.bind(7, r.angle.std);
@@ -335,12 +342,9 @@ std::vector<RunRecord> Store::runs() const {
 }
 
 void Store::record_set(int point, const std::vector<double>& params) {
-  const std::vector<std::string> names = read_parameter_names(db_, file_);
-  nlohmann::json j = nlohmann::json::object();
-  for (std::size_t i = 0; i < params.size() && i < names.size(); ++i) j[names[i]] = params[i];
   Statement s(db_, "INSERT OR IGNORE INTO sets (point, parameters) VALUES (?1, ?2)");
   s.bind(1, point);
-  s.bind(2, j.dump());
+  s.bind(2, parameters_text(db_, file_, params));
   s.step();
 }
 
