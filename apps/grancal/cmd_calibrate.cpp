@@ -2,6 +2,7 @@
 // (design of experiments over drum runs) and writes its answer. Under `mpirun -np N` rank 0
 // coordinates and the other ranks run the jobs.
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fmt/format.h>
@@ -109,6 +110,10 @@ void add_calibrate_command(CLI::App& app) {
   sub->add_option("--jobs,-j", opts->jobs, "Runs at once on this machine (default: fill the cores)")->check(CLI::NonNegativeNumber);
   sub->add_option("--threads-per-run", opts->threads_per_run, "Threads of each run (default: the campaign's, else fill the cores)")
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--checkpoint-every", opts->checkpoint_every_s,
+                  "Wall seconds between each drum run's checkpoints (0: none); a campaign killed and resumed continues "
+                  "its runs in flight from their last checkpoint")
+      ->capture_default_str();
   sub->add_flag("--no-answer", [opts](std::int64_t) { opts->analyse = false; }, "Only run; do not analyse the results");
   sub->add_flag("--quiet,-q", *quiet, "Print warnings and the answer only");
   auto dry = std::make_shared<bool>(false);
@@ -129,6 +134,9 @@ void add_calibrate_command(CLI::App& app) {
       return;
     }
     if (*json) throw CLI::ValidationError("--json", "only with --credibility");
+    if (!std::isfinite(opts->checkpoint_every_s) || opts->checkpoint_every_s < 0.0)
+      throw CLI::ValidationError("--checkpoint-every", fmt::format("{}: expected wall seconds >= 0 (0: no checkpoints)",
+                                                                   opts->checkpoint_every_s));
     if (opts->campaign.empty()) throw CLI::ValidationError("campaign", "a campaign file is required (or --credibility with --out)");
     if (*dry) {
       dry_run(*opts);

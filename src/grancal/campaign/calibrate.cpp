@@ -112,7 +112,7 @@ int coordinate(const CalibrateOptions& o, const MpiSession& mpi) {
   } else {
     const int threads = o.threads_per_run > 0 ? o.threads_per_run : setup->spec.experiment.threads_per_run;
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    run_local(driver, {executable(o), plan_slots(cores, o.jobs, threads, driver.jobs_left())});
+    run_local(driver, {executable(o), plan_slots(cores, o.jobs, threads, driver.jobs_left()), o.checkpoint_every_s});
   }
   return finish(*setup, driver, o);
 }
@@ -130,7 +130,7 @@ int calibrate(const CalibrateOptions& o) {
   MpiSession mpi;
   if (mpi.active() && mpi.rank() != 0) {  // a worker (size > 1)
     if (!mpi.agree(false)) return 2;  // the coordinator refused the campaign and says why
-    run_mpi_worker(mpi, executable(o), worker_threads(o.threads_per_run));
+    run_mpi_worker(mpi, executable(o), {worker_threads(o.threads_per_run), o.checkpoint_every_s});
     return 0;
   }
   return coordinate(o, mpi);

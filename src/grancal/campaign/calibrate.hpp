@@ -17,6 +17,7 @@ struct CalibrateOptions {
   bool retry_failed = false;        // with resume: run failed runs again
   int jobs = 0;                     // runs at once on one machine (0 = fill the cores)
   int threads_per_run = 0;          // 0 = the campaign's setting, else chosen to fill the cores
+  double checkpoint_every_s = 300.0;  // wall seconds between a run's checkpoints (0: none)
   bool analyse = true;              // write the answer at the end
   bool check_only = false;          // read and check the campaign (and the base case), run nothing
   std::filesystem::path executable; // empty: this binary (/proc/self/exe)

@@ -24,10 +24,10 @@ int decode_status(int status) {
 }
 
 // Runs in the forked child: only async-signal-safe calls until exec.
-[[noreturn]] void exec_child(const char* exe, char* const* argv, const char* log, pid_t parent) {
+[[noreturn]] void exec_child(const char* exe, char* const* argv, const char* log, int log_flags, pid_t parent) {
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   if (::getppid() != parent) ::_exit(127);  // the parent died before prctl took effect
-  const int fd = ::open(log, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int fd = ::open(log, O_WRONLY | O_CREAT | O_CLOEXEC | log_flags, 0644);
   if (fd >= 0) {
     ::dup2(fd, STDOUT_FILENO);
     ::dup2(fd, STDERR_FILENO);
@@ -41,7 +41,7 @@ int decode_status(int status) {
 }  // namespace
 
 ChildProcess ChildProcess::start(const std::filesystem::path& exe, const std::vector<std::string>& args,
-                                 const std::filesystem::path& log_file) {
+                                 const std::filesystem::path& log_file, bool append_log) {
   // Everything the child needs is built before fork, so the child allocates nothing.
   const std::string exe_str = exe.string();
   const std::string log_str = log_file.string();
@@ -53,7 +53,7 @@ ChildProcess ChildProcess::start(const std::filesystem::path& exe, const std::ve
   const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) throw Error(std::string("cannot start a run: fork failed: ") + std::strerror(errno));
-  if (pid == 0) exec_child(exe_str.c_str(), argv.data(), log_str.c_str(), parent);
+  if (pid == 0) exec_child(exe_str.c_str(), argv.data(), log_str.c_str(), append_log ? O_APPEND : O_TRUNC, parent);
   return ChildProcess(pid);
 }
 

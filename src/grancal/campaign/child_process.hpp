@@ -16,9 +16,10 @@ std::filesystem::path self_executable();
 
 class ChildProcess {
  public:
-  // Starts exe with args; throws grancal::Error if it cannot be started.
+  // Starts exe with args, its output to log_file (appended to with append_log: a resumed
+  // run's log goes on after its killed try's); throws grancal::Error if it cannot be started.
   static ChildProcess start(const std::filesystem::path& exe, const std::vector<std::string>& args,
-                            const std::filesystem::path& log_file);
+                            const std::filesystem::path& log_file, bool append_log = false);
   // The exit status if the child has ended (exit code, or 128 + signal), else nullopt.
   std::optional<int> poll();
   // Blocks until the child ends; returns its exit status as poll() does.

@@ -99,6 +99,7 @@ Job CampaignDriver::make_job(JobKind kind, const SetState& s, std::size_t condit
     job.dir = run_dir(out_, job.run);
   }
   job.args = job_arguments(spec_, job, out_);
+  job.resume_args = resume_arguments(spec_, job);
   return job;
 }
 
@@ -172,6 +173,7 @@ Job CampaignDriver::make_ladder_job(const SetState& s, const std::vector<std::si
   job.rpm = rpms.front();
   job.dir = run_dir(out_, job.run);  // the folder of the run at the lowest speed holds the ladder's outputs
   job.args = job_arguments(spec_, job, out_);
+  job.resume_args = resume_arguments(spec_, job);
   return job;
 }
 

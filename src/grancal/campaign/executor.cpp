@@ -62,9 +62,10 @@ struct RunningJob {
 };
 
 RunningJob start_job(Job job, const LocalOptions& options) {
-  prepare_job(job);
-  const auto args = child_arguments(job, options.slots.threads_per_run);
-  ChildProcess child = ChildProcess::start(options.exe, args, working_dir(job) / "run.log");
+  const bool resume = prepare_job(job);
+  if (resume) log::info("{} continues from the checkpoint its killed try left ({})", job.label(), (job.dir / "checkpoint.bin").string());
+  const auto args = child_arguments(job, {options.slots.threads_per_run, options.checkpoint_every_s}, resume);
+  ChildProcess child = ChildProcess::start(options.exe, args, working_dir(job) / "run.log", resume);
   log::debug("started {} (pid {})", job.label(), child.pid());
   return {std::move(job), child, std::chrono::steady_clock::now()};
 }

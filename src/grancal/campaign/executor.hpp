@@ -40,6 +40,7 @@ class ProgressReporter {
 struct LocalOptions {
   std::filesystem::path exe;  // binary the jobs are started from
   SlotPlan slots;
+  double checkpoint_every_s = 300.0;  // a run's checkpoints (ChildSettings)
 };
 
 // Runs every job as a child process, slots.runs_at_once at a time, until the driver is complete.

@@ -44,7 +44,8 @@ nlohmann::json to_json(const Job& job) {
           {"params", job.params},
           {"from_bed", job.from_bed},
           {"dir", job.dir.string()},
-          {"args", job.args}};
+          {"args", job.args},
+          {"resume_args", job.resume_args}};
 }
 
 Job job_from_json(const nlohmann::json& j) {
@@ -60,6 +61,7 @@ Job job_from_json(const nlohmann::json& j) {
   job.from_bed = j.at("from_bed").get<bool>();
   job.dir = j.at("dir").get<std::string>();
   job.args = j.at("args").get<std::vector<std::string>>();
+  job.resume_args = j.at("resume_args").get<std::vector<std::string>>();
   return job;
 }
 
@@ -78,6 +80,8 @@ std::filesystem::path bed_file(const std::filesystem::path& out, int point) { re
 namespace {
 
 constexpr const char* fill_record_name = "fill.json";
+constexpr const char* run_record_name = "job.json";
+constexpr const char* checkpoint_name = "checkpoint.bin";  // grancal run's (drum/run.hpp)
 
 std::string number(double v) { return fmt::format("{}", v); }
 
@@ -179,16 +183,44 @@ std::string bed_mismatch(const Job& settle_job) {
   return "";
 }
 
-std::vector<std::string> child_arguments(const Job& job, int threads) {
-  std::vector<std::string> a = job.args;
-  a.insert(a.end(), {"--out", working_dir(job).string(), "--threads", std::to_string(threads)});
+std::vector<std::string> resume_arguments(const CampaignSpec& spec, const Job& job) {
+  if (spec.experiment.kind != ExperimentKind::drum || job.kind == JobKind::settle) return {};
+  std::vector<std::string> a{"run", "--resume", job.dir.string()};
+  if (spec.experiment.early_stop_stderr) a.insert(a.end(), {"--early-stop-stderr", number(*spec.experiment.early_stop_stderr)});
   return a;
 }
 
-void prepare_job(const Job& job) {
+std::vector<std::string> child_arguments(const Job& job, const ChildSettings& child, bool resume) {
+  std::vector<std::string> a = resume ? job.resume_args : job.args;
+  if (!resume) a.insert(a.end(), {"--out", working_dir(job).string()});
+  a.insert(a.end(), {"--threads", std::to_string(child.threads)});
+  if (!job.resume_args.empty()) a.insert(a.end(), {"--checkpoint-every", number(child.checkpoint_every_s)});
+  return a;
+}
+
+namespace {
+
+nlohmann::json run_record(const Job& job) { return {{"args", job.args}, {"grancal", GRANCAL_VERSION}}; }
+
+// Whether the run's folder holds a killed child's checkpoint of this very job.
+bool resumable(const Job& job) {
+  if (job.resume_args.empty()) return false;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(job.dir / checkpoint_name, ec)) return false;
+  std::ifstream in(job.dir / run_record_name);
+  const nlohmann::json record = nlohmann::json::parse(in, nullptr, false);
+  return !record.is_discarded() && record == run_record(job);
+}
+
+}  // namespace
+
+bool prepare_job(const Job& job) {
+  if (resumable(job)) return true;
   const std::filesystem::path dir = working_dir(job);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  if (!job.resume_args.empty()) write_file_atomically(dir / run_record_name, run_record(job).dump(2) + "\n");
+  return false;
 }
 
 JobOutcome finish_job(const Job& job, int exit_status, double wall_s) {
@@ -198,6 +230,8 @@ JobOutcome finish_job(const Job& job, int exit_status, double wall_s) {
   if (exit_status != 0) {
     o.message = exit_status > 128 ? fmt::format("killed by signal {}", exit_status - 128) : fmt::format("exit status {}", exit_status);
     o.message += " (log: " + (dir / "run.log").string() + ")";
+    std::error_code ec;  // a retry starts afresh, not from where this try failed
+    if (job.kind != JobKind::settle) std::filesystem::remove(dir / checkpoint_name, ec);
     return o;
   }
   if (job.kind == JobKind::settle) {

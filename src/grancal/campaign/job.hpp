@@ -27,6 +27,9 @@ struct Job {
   bool from_bed = false;              // starts from the point's settled bed
   std::filesystem::path dir;          // where the child writes (RUNDIR)
   std::vector<std::string> args;      // the child's arguments, without --out and --threads
+  // The child's arguments to continue the run from RUNDIR/checkpoint.bin, left by a child
+  // that was killed (without --threads); empty where it cannot: a fill, a stand-in run.
+  std::vector<std::string> resume_args;
 
   std::string label() const;          // "run 17", "fill of set 4" or "ladder of set 4 (runs 16-20)"
   int runs() const;                   // the runs it gives: 0 (a fill), 1, or a ladder's
@@ -51,17 +54,34 @@ std::filesystem::path bed_file(const std::filesystem::path& out, int point);  //
 
 // The child's arguments for a job of this campaign (without --out and --threads).
 std::vector<std::string> job_arguments(const CampaignSpec& spec, const Job& job, const std::filesystem::path& out);
+// The arguments that continue it from its checkpoint (Job::resume_args): a drum run's or
+// ladder's `run --resume RUNDIR`, with the early stop the case file does not hold.
+std::vector<std::string> resume_arguments(const CampaignSpec& spec, const Job& job);
 
-// Full argument list given to the child: args + --out + --threads.
-std::vector<std::string> child_arguments(const Job& job, int threads);
+// How a job's child is started: its threads, and the wall seconds between a run's checkpoints
+// (`grancal run --checkpoint-every`; 0: none, and a killed run starts again from nothing).
+struct ChildSettings {
+  int threads = 1;
+  double checkpoint_every_s = 300.0;
+};
+
+// Full argument list given to the child: args + --out + --threads (+ --checkpoint-every for a
+// run), or with `resume` its resume_args + --threads (+ --checkpoint-every).
+std::vector<std::string> child_arguments(const Job& job, const ChildSettings& child, bool resume = false);
 // The folder the child writes to: the run folder, or for a fill "<bed_dir>.partial",
 // renamed to bed_dir only once the fill succeeded (a killed fill leaves no bed).
 std::filesystem::path working_dir(const Job& job);
 
-// Prepares the folder before the child starts (removes what a killed earlier try left).
-void prepare_job(const Job& job);
+// Prepares the folder before the child starts. A run whose folder holds the checkpoint of a
+// child that was killed (the campaign's process with it: a session's end, kill -9) and the
+// record of the same arguments (RUNDIR/job.json, written here when the run starts: its
+// arguments and the grancal version) is continued: the folder is kept and this returns true,
+// and the child is started with resume_args. Otherwise what an earlier try left is removed,
+// the record written, and this returns false.
+bool prepare_job(const Job& job);
 // Turns the child's exit status into an outcome: reads summary.json of a run, moves a
-// finished bed into place. exit_status is the exit code, or 128 + signal number.
+// finished bed into place. exit_status is the exit code, or 128 + signal number. A run
+// that failed loses its checkpoint, so that a retry (--retry-failed) starts it afresh.
 JobOutcome finish_job(const Job& job, int exit_status, double wall_s);
 
 // A fill records what it filled in bed_dir/fill.json (point, parameter values and the child's

@@ -120,7 +120,7 @@ void run_mpi_coordinator(CampaignDriver& driver, const MpiSession& mpi) {
   progress.report(driver.progress(), 0, true);
 }
 
-void run_mpi_worker(const MpiSession& mpi, const std::filesystem::path& exe, int threads_per_run) {
+void run_mpi_worker(const MpiSession& mpi, const std::filesystem::path& exe, const ChildSettings& child_settings) {
   send_text("", 0, kReady);
   for (;;) {
     const Message m = receive(0);
@@ -129,8 +129,9 @@ void run_mpi_worker(const MpiSession& mpi, const std::filesystem::path& exe, int
     const auto start = std::chrono::steady_clock::now();
     JobOutcome outcome;
     try {
-      prepare_job(job);
-      ChildProcess child = ChildProcess::start(exe, child_arguments(job, threads_per_run), working_dir(job) / "run.log");
+      const bool resume = prepare_job(job);
+      if (resume) log::info("rank {}: {} continues from the checkpoint its killed try left", mpi.rank(), job.label());
+      ChildProcess child = ChildProcess::start(exe, child_arguments(job, child_settings, resume), working_dir(job) / "run.log", resume);
       const int status = child.wait();
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       log::debug("rank {}: {} finished with status {}", mpi.rank(), job.label(), status);

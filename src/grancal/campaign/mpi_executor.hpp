@@ -36,7 +36,7 @@ class MpiSession {
 // Rank 0: hands out the driver's jobs to ranks 1..size-1 until complete, then stops them.
 void run_mpi_coordinator(CampaignDriver& driver, const MpiSession& mpi);
 // Ranks 1..size-1: runs the jobs it is sent until told to stop.
-void run_mpi_worker(const MpiSession& mpi, const std::filesystem::path& exe, int threads_per_run);
+void run_mpi_worker(const MpiSession& mpi, const std::filesystem::path& exe, const ChildSettings& child);
 
 // Threads per run on a worker: threads_wanted if > 0, else the node's cores shared among
 // the ranks on it (OMPI_COMM_WORLD_LOCAL_SIZE).

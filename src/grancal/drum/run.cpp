@@ -239,7 +239,8 @@ class DrumRun {
   }
 
   RunResult run() {
-    const auto session_start = Clock::now();
+    session_start_ = Clock::now();
+    const auto session_start = session_start_;
     if (opt_.threads > 0) omp_set_num_threads(opt_.threads);
     log::info("{}", setup_.timestep.describe());
     log::info("drum: D = {:.4g} m, L = {:.4g} m, {} rpm (Froude {:.3g}, critical {:.1f} rpm), {} particles",
@@ -253,7 +254,6 @@ class DrumRun {
       if (c_.phase == Phase::settle && opt_.settle_only && c_.settled) return finish_settle_only(session_start);
       if (c_.phase == Phase::rotate) rotate();
     } catch (const Interrupted&) {
-      c_.total_wall_s += seconds_since(session_start);
       progress_.end_line();
       write_checkpoint();
       log::warn("interrupted: checkpoint written to {}; continue with --resume {}", (opt_.out_dir / "checkpoint.bin").string(),
@@ -603,7 +603,11 @@ class DrumRun {
       w.value(checkpoint_magic);
       w.value(checkpoint_version);
       w.value(case_hash(setup_));
-      w.value(c_);
+      // the wall time so far, this session's included: a run killed after this checkpoint and
+      // resumed from it reports what its result cost, not only the sessions that ended cleanly
+      RunCounters saved = c_;
+      saved.total_wall_s += seconds_since(session_start_);
+      w.value(saved);
       write_state(w, state_);
       outputs_.save(w);
       static_assert(std::is_trivially_copyable_v<analysis::FlowSample> && std::is_trivially_copyable_v<RotationStage>);
@@ -634,6 +638,7 @@ class DrumRun {
 
   const DrumSetup& setup_;
   RunOptions opt_;
+  Clock::time_point session_start_ = Clock::now();  // this session's start (run())
   RunOutputs outputs_;
   ProgressReporter progress_;
   double stderr_target_;

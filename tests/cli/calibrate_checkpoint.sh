@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# A drum campaign killed with SIGKILL while a run is in flight (as at a session's end: the
+# runs die with the coordinator) continues that run from its last periodic checkpoint on
+# --resume instead of running it again from nothing, and the run's record is the one an
+# uninterrupted campaign gives (the same trajectory, so the same angle to the last digit).
+# Usage: bash calibrate_checkpoint.sh <grancal> <repo-root>
+set -euo pipefail
+grancal=$1; root=$2
+command -v sqlite3 >/dev/null || { echo "FAIL: needs the sqlite3 command-line tool (Debian package sqlite3)"; exit 1; }
+work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
+sed 's/^duration_s = 0.2$/duration_s = 3.0/' "$root/tests/cli/run/tiny.toml" >"$work/case.toml"
+grep -q '^duration_s = 3.0$' "$work/case.toml" || { echo "FAIL: could not write the case"; exit 1; }
+cat >"$work/campaign.toml" <<'TOML'
+[campaign]
+name = "cli-checkpoint"
+base_case = "case.toml"
+
+[experiment]
+kind = "drum"
+threads_per_run = 1
+speed_key = "rotation.speed_rpm"
+
+[[parameter]]
+name = "static"
+key = "materials.pair.particle.particle.mu"
+levels = [0.5]
+
+[[condition]]
+rpm = 50
+angle_deg = 30
+uncertainty_deg = 0.5
+TOML
+query="SELECT run, status, angle_mean, angle_std, angle_stderr, angle_samples, regime, simulated_s FROM runs ORDER BY run"
+
+"$grancal" calibrate "$work/campaign.toml" --out "$work/whole" --jobs 1 --no-answer >"$work/whole.log" 2>&1 || {
+  cat "$work/whole.log"; echo "FAIL: the uninterrupted campaign failed"; exit 1; }
+sqlite3 "$work/whole/campaign.sqlite" "$query" >"$work/whole.txt"
+
+out=$work/parts
+run=$out/runs/run_0001
+"$grancal" calibrate "$work/campaign.toml" --out "$out" --jobs 1 --no-answer --checkpoint-every 0.05 >"$work/first.log" 2>&1 &
+pid=$!
+# kill the coordinator once the run has written a checkpoint in its rotation (a VTK frame after the first)
+for _ in $(seq 1 6000); do
+  [ -e "$run/checkpoint.bin" ] && [ -e "$run/vtk/particles_00002.vtp" ] && break
+  sleep 0.01
+done
+kill -KILL "$pid" 2>/dev/null || { cat "$work/first.log"; echo "FAIL: the campaign ended before the kill"; exit 1; }
+wait "$pid" 2>/dev/null || true
+for _ in $(seq 1 500); do  # the run dies with its parent (PR_SET_PDEATHSIG)
+  pgrep -f -- "--out $run" >/dev/null || break
+  sleep 0.01
+done
+[ ! -e "$run/summary.json" ] || { echo "FAIL: the run finished before the kill; nothing tested"; exit 1; }
+[ -s "$run/checkpoint.bin" ] || { cat "$run/run.log"; echo "FAIL: the killed run left no checkpoint"; exit 1; }
+[ -s "$run/job.json" ] || { echo "FAIL: the run's folder has no job.json"; exit 1; }
+
+"$grancal" calibrate "$work/campaign.toml" --out "$out" --resume --jobs 1 --no-answer >"$work/second.log" 2>&1 || {
+  cat "$work/second.log"; echo "FAIL: the resumed campaign failed"; exit 1; }
+grep -q "run 1 continues from the checkpoint its killed try left" "$work/second.log" || {
+  cat "$work/second.log"; echo "FAIL: the resumed campaign did not continue the run from its checkpoint"; exit 1; }
+grep -q "resumed from .*checkpoint.bin at phase 2" "$run/run.log" || {
+  cat "$run/run.log"; echo "FAIL: the run's log does not show a resume in its rotation"; exit 1; }
+[ "$(grep -c "^drum: D = " "$run/run.log")" = 2 ] || {
+  cat "$run/run.log"; echo "FAIL: the run's log should hold its first try and its continuation"; exit 1; }
+[ ! -e "$run/checkpoint.bin" ] || { echo "FAIL: the finished run kept its checkpoint"; exit 1; }
+sqlite3 "$out/campaign.sqlite" "$query" >"$work/parts.txt"
+diff "$work/whole.txt" "$work/parts.txt" || { echo "FAIL: the continued run's record differs from the uninterrupted one's"; exit 1; }
+# a --checkpoint-every that is not a time is refused before any run
+rc=0; "$grancal" calibrate "$work/campaign.toml" --out "$work/bad" --checkpoint-every -1 >"$work/bad.log" 2>&1 || rc=$?
+[ "$rc" != 0 ] && grep -q -- "--checkpoint-every" "$work/bad.log" && [ ! -e "$work/bad/campaign.sqlite" ] || {
+  cat "$work/bad.log"; echo "FAIL: --checkpoint-every -1 was not refused (exit $rc)"; exit 1; }
+echo "PASS: the killed campaign's run went on from its checkpoint to the uninterrupted record: $(cut -d'|' -f3 "$work/whole.txt") deg"
