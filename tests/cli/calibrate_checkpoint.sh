@@ -2,7 +2,8 @@
 # A drum campaign killed with SIGKILL while a run is in flight (as at a session's end: the
 # runs die with the coordinator) continues that run from its last periodic checkpoint on
 # --resume instead of running it again from nothing, and the run's record is the one an
-# uninterrupted campaign gives (the same trajectory, so the same angle to the last digit).
+# uninterrupted campaign gives (the same trajectory, so the same angle to the last digit);
+# Ctrl-C stops the campaign with its runs' checkpoints written and the resume command.
 # Usage: bash calibrate_checkpoint.sh <grancal> <repo-root>
 set -euo pipefail
 grancal=$1; root=$2
@@ -66,8 +67,34 @@ grep -q "resumed from .*checkpoint.bin at phase 2" "$run/run.log" || {
 [ ! -e "$run/checkpoint.bin" ] || { echo "FAIL: the finished run kept its checkpoint"; exit 1; }
 sqlite3 "$out/campaign.sqlite" "$query" >"$work/parts.txt"
 diff "$work/whole.txt" "$work/parts.txt" || { echo "FAIL: the continued run's record differs from the uninterrupted one's"; exit 1; }
+
+# Ctrl-C (SIGINT to the coordinator; SIGTERM goes the same way): the run in flight is asked to
+# write its checkpoint and stop, nothing is recorded for it, the campaign exits 2 with the
+# resume command, and --resume continues the run to the same record
+out=$work/ctrl-c
+run=$out/runs/run_0001
+"$grancal" calibrate "$work/campaign.toml" --out "$out" --jobs 1 --no-answer --checkpoint-every 0 >"$work/int.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 6000); do
+  [ -e "$run/vtk/particles_00002.vtp" ] && break
+  sleep 0.01
+done
+kill -INT "$pid" 2>/dev/null || { cat "$work/int.log"; echo "FAIL: the campaign ended before Ctrl-C"; exit 1; }
+rc=0; wait "$pid" || rc=$?
+[ "$rc" = 2 ] || { cat "$work/int.log"; echo "FAIL: the interrupted campaign exited $rc, expected 2"; exit 1; }
+grep -q "interrupted (SIGINT): 1 run(s) in flight kept their checkpoints; continue with: grancal calibrate .* --resume" "$work/int.log" || {
+  cat "$work/int.log"; echo "FAIL: no resume command after Ctrl-C"; exit 1; }
+[ -s "$run/checkpoint.bin" ] && [ ! -e "$run/summary.json" ] || { cat "$run/run.log"; echo "FAIL: the run did not stop at a checkpoint"; exit 1; }
+[ "$(sqlite3 "$out/campaign.sqlite" "SELECT count(*) FROM runs")" = 0 ] || {
+  echo "FAIL: the interrupted run was recorded"; exit 1; }
+"$grancal" calibrate "$work/campaign.toml" --out "$out" --resume --jobs 1 --no-answer >"$work/int2.log" 2>&1 || {
+  cat "$work/int2.log"; echo "FAIL: the resume after Ctrl-C failed"; exit 1; }
+grep -q "run 1 continues from the checkpoint" "$work/int2.log" || { cat "$work/int2.log"; echo "FAIL: not continued after Ctrl-C"; exit 1; }
+sqlite3 "$out/campaign.sqlite" "$query" >"$work/ctrl-c.txt"
+diff "$work/whole.txt" "$work/ctrl-c.txt" || { echo "FAIL: the run continued after Ctrl-C differs from the uninterrupted one"; exit 1; }
+
 # a --checkpoint-every that is not a time is refused before any run
 rc=0; "$grancal" calibrate "$work/campaign.toml" --out "$work/bad" --checkpoint-every -1 >"$work/bad.log" 2>&1 || rc=$?
 [ "$rc" != 0 ] && grep -q -- "--checkpoint-every" "$work/bad.log" && [ ! -e "$work/bad/campaign.sqlite" ] || {
   cat "$work/bad.log"; echo "FAIL: --checkpoint-every -1 was not refused (exit $rc)"; exit 1; }
-echo "PASS: the killed campaign's run went on from its checkpoint to the uninterrupted record: $(cut -d'|' -f3 "$work/whole.txt") deg"
+echo "PASS: after kill -9 and after Ctrl-C the run went on from its checkpoint to the uninterrupted record: $(cut -d'|' -f3 "$work/whole.txt") deg"

@@ -112,7 +112,8 @@ int coordinate(const CalibrateOptions& o, const MpiSession& mpi) {
   } else {
     const int threads = o.threads_per_run > 0 ? o.threads_per_run : setup->spec.experiment.threads_per_run;
     const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    run_local(driver, {executable(o), plan_slots(cores, o.jobs, threads, driver.jobs_left()), o.checkpoint_every_s});
+    const std::string resume = fmt::format("grancal calibrate {} --out {} --resume", o.campaign.string(), setup->out.string());
+    run_local(driver, {executable(o), plan_slots(cores, o.jobs, threads, driver.jobs_left()), o.checkpoint_every_s, resume});
   }
   return finish(*setup, driver, o);
 }

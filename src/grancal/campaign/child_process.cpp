@@ -79,4 +79,6 @@ void ChildProcess::kill() {
   wait();
 }
 
+void ChildProcess::interrupt() { ::kill(pid_, SIGINT); }
+
 }  // namespace grancal::campaign

@@ -26,6 +26,8 @@ class ChildProcess {
   int wait();
   // Sends SIGKILL and reaps the child.
   void kill();
+  // Sends SIGINT (a grancal run then writes its checkpoint and exits); does not wait.
+  void interrupt();
   pid_t pid() const { return pid_; }
 
  private:

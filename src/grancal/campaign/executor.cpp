@@ -1,6 +1,8 @@
 #include "grancal/campaign/executor.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <csignal>
 #include <thread>
 
 #include "grancal/campaign/child_process.hpp"
@@ -70,6 +72,56 @@ RunningJob start_job(Job job, const LocalOptions& options) {
   return {std::move(job), child, std::chrono::steady_clock::now()};
 }
 
+// Ctrl-C (SIGINT) or SIGTERM (a cluster's scheduler before its SIGKILL) while a local campaign
+// runs: the runs in flight are asked to write their checkpoints and stop, and the campaign
+// ends with a resume hint. A second signal ends the process at once (SA_RESETHAND).
+std::atomic<int> g_signal{0};
+extern "C" void on_campaign_signal(int sig) { g_signal.store(sig); }
+
+class SignalGuard {
+ public:
+  SignalGuard() {
+    g_signal.store(0);
+    struct sigaction a = {};
+    a.sa_handler = on_campaign_signal;
+    sigemptyset(&a.sa_mask);
+    a.sa_flags = SA_RESETHAND;
+    ::sigaction(SIGINT, &a, &old_int_);
+    ::sigaction(SIGTERM, &a, &old_term_);
+  }
+  ~SignalGuard() {
+    ::sigaction(SIGINT, &old_int_, nullptr);
+    ::sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  SignalGuard(const SignalGuard&) = delete;
+  SignalGuard& operator=(const SignalGuard&) = delete;
+
+ private:
+  struct sigaction old_int_ = {}, old_term_ = {};
+};
+
+// Stops the runs in flight after a signal: each is sent SIGINT and waited for. A run that
+// still finished is recorded; the others are not (each keeps its checkpoint for --resume).
+[[noreturn]] void stop_on_signal(std::vector<RunningJob>& running, CampaignDriver& driver, int sig,
+                                 const std::string& resume_command) {
+  const char* name = sig == SIGTERM ? "SIGTERM" : "SIGINT";
+  log::warn("{}: asking the {} run(s) in flight to write their checkpoints and stop", name, running.size());
+  for (RunningJob& r : running) r.child.interrupt();
+  int kept = 0;
+  for (RunningJob& r : running) {
+    const int status = r.child.wait();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
+    if (status == 0) {
+      driver.finish(r.job, finish_job(r.job, status, wall));
+      continue;
+    }
+    if (!r.job.resume_args.empty() && std::filesystem::exists(r.job.dir / "checkpoint.bin")) ++kept;
+  }
+  running.clear();
+  throw Error(fmt::format("interrupted ({}): {} run(s) in flight kept their checkpoints; continue with: {}", name, kept,
+                          resume_command.empty() ? "grancal calibrate CAMPAIGN --out DIR --resume" : resume_command));
+}
+
 // Collects finished children; returns how many finished.
 int reap_finished(std::vector<RunningJob>& running, CampaignDriver& driver, ProgressReporter& progress) {
   int finished = 0;
@@ -96,8 +148,10 @@ void run_local(CampaignDriver& driver, const LocalOptions& options) {
   driver.set_parallel(options.slots.runs_at_once);
   std::vector<RunningJob> running;
   bool report_due = false;  // a job finished: report once the freed workers have their next jobs
+  const SignalGuard signals;
   try {
     while (!driver.complete()) {
+      if (const int sig = g_signal.load()) stop_on_signal(running, driver, sig, options.resume_command);
       while (static_cast<int>(running.size()) < options.slots.runs_at_once) {
         std::optional<Job> job = driver.next_job();
         if (!job) break;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <filesystem>
 #include <optional>
+#include <string>
 
 #include "grancal/campaign/driver.hpp"
 
@@ -41,9 +42,14 @@ struct LocalOptions {
   std::filesystem::path exe;  // binary the jobs are started from
   SlotPlan slots;
   double checkpoint_every_s = 300.0;  // a run's checkpoints (ChildSettings)
+  std::string resume_command;         // printed after Ctrl-C or SIGTERM
 };
 
-// Runs every job as a child process, slots.runs_at_once at a time, until the driver is complete.
+// Runs every job as a child process, slots.runs_at_once at a time, until the driver is
+// complete. Ctrl-C or SIGTERM stops it: the runs in flight are sent SIGINT, write their
+// checkpoints and stop, and it throws grancal::Error with the resume command (a second signal
+// ends the process at once).
+
 void run_local(CampaignDriver& driver, const LocalOptions& options);
 
 }  // namespace grancal::campaign
