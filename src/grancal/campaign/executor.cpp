@@ -65,7 +65,7 @@ struct RunningJob {
 
 RunningJob start_job(Job job, const LocalOptions& options) {
   const bool resume = prepare_job(job);
-  if (resume) log::info("{} continues from the checkpoint its killed try left ({})", job.label(), (job.dir / "checkpoint.bin").string());
+  if (resume) log::info("{} continues from the checkpoint its killed try left ({})", job.label(), checkpoint_file(job).string());
   const auto args = child_arguments(job, {options.slots.threads_per_run, options.checkpoint_every_s}, resume);
   ChildProcess child = ChildProcess::start(options.exe, args, working_dir(job) / "run.log", resume);
   log::debug("started {} (pid {})", job.label(), child.pid());
@@ -115,7 +115,7 @@ class SignalGuard {
       driver.finish(r.job, finish_job(r.job, status, wall));
       continue;
     }
-    if (!r.job.resume_args.empty() && std::filesystem::exists(r.job.dir / "checkpoint.bin")) ++kept;
+    if (!r.job.resume_args.empty() && std::filesystem::exists(checkpoint_file(r.job))) ++kept;
   }
   running.clear();
   throw Error(fmt::format("interrupted ({}): {} run(s) in flight kept their checkpoints; continue with: {}", name, kept,

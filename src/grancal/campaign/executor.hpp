@@ -49,7 +49,6 @@ struct LocalOptions {
 // complete. Ctrl-C or SIGTERM stops it: the runs in flight are sent SIGINT, write their
 // checkpoints and stop, and it throws grancal::Error with the resume command (a second signal
 // ends the process at once).
-
 void run_local(CampaignDriver& driver, const LocalOptions& options);
 
 }  // namespace grancal::campaign

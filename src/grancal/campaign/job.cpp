@@ -76,12 +76,12 @@ JobOutcome outcome_from_json(const nlohmann::json& j) {
 std::filesystem::path run_dir(const std::filesystem::path& out, int run) { return out / "runs" / fmt::format("run_{:04d}", run); }
 std::filesystem::path bed_dir(const std::filesystem::path& out, int point) { return out / "beds" / fmt::format("set_{:03d}", point); }
 std::filesystem::path bed_file(const std::filesystem::path& out, int point) { return bed_dir(out, point) / "settled_bed.bin"; }
+std::filesystem::path checkpoint_file(const Job& job) { return job.dir / "checkpoint.bin"; }
 
 namespace {
 
 constexpr const char* fill_record_name = "fill.json";
 constexpr const char* run_record_name = "job.json";
-constexpr const char* checkpoint_name = "checkpoint.bin";  // grancal run's (drum/run.hpp)
 
 std::string number(double v) { return fmt::format("{}", v); }
 
@@ -206,7 +206,7 @@ nlohmann::json run_record(const Job& job) { return {{"args", job.args}, {"granca
 bool resumable(const Job& job) {
   if (job.resume_args.empty()) return false;
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(job.dir / checkpoint_name, ec)) return false;
+  if (!std::filesystem::is_regular_file(checkpoint_file(job), ec)) return false;
   std::ifstream in(job.dir / run_record_name);
   const nlohmann::json record = nlohmann::json::parse(in, nullptr, false);
   return !record.is_discarded() && record == run_record(job);
@@ -231,7 +231,7 @@ JobOutcome finish_job(const Job& job, int exit_status, double wall_s) {
     o.message = exit_status > 128 ? fmt::format("killed by signal {}", exit_status - 128) : fmt::format("exit status {}", exit_status);
     o.message += " (log: " + (dir / "run.log").string() + ")";
     std::error_code ec;  // a retry starts afresh, not from where this try failed
-    if (job.kind != JobKind::settle) std::filesystem::remove(dir / checkpoint_name, ec);
+    if (job.kind != JobKind::settle) std::filesystem::remove(checkpoint_file(job), ec);
     return o;
   }
   if (job.kind == JobKind::settle) {

@@ -52,6 +52,9 @@ std::filesystem::path run_dir(const std::filesystem::path& out, int run);
 std::filesystem::path bed_dir(const std::filesystem::path& out, int point);
 std::filesystem::path bed_file(const std::filesystem::path& out, int point);  // bed_dir/settled_bed.bin
 
+// Where a run's child writes its checkpoint (grancal run's RUNDIR/checkpoint.bin).
+std::filesystem::path checkpoint_file(const Job& job);
+
 // The child's arguments for a job of this campaign (without --out and --threads).
 std::vector<std::string> job_arguments(const CampaignSpec& spec, const Job& job, const std::filesystem::path& out);
 // The arguments that continue it from its checkpoint (Job::resume_args): a drum run's or
