@@ -4,7 +4,8 @@
   thesis_calibration_report.py status DIR
       prints the campaign's runs so far (DIR/campaign.sqlite, read only): per parameter set
       its coefficients and, per speed, the angle +- its standard error, the regime, the
-      simulated and wall seconds; then the sets and runs done and the run-hours spent.
+      simulated and wall seconds (a run in flight: how far its log says it has got); then the
+      sets and runs done and the run-hours spent.
   thesis_calibration_report.py section DIR COMMIT MACHINE COMMAND
       prints docs/VALIDATION.md's section from the finished campaign (DIR/calibration.json,
       DIR/credibility-*.json, DIR/wall_s, DIR/console.log).
@@ -14,6 +15,7 @@ import math
 import re
 import sqlite3
 import sys
+import tomllib
 from pathlib import Path
 
 import runs
@@ -23,6 +25,7 @@ import runs
 TABLE7 = {10: (39.83, 1.0, 0.75, 39.47), 20: (40.50, 1.0, 0.5, 40.34), 30: (41.87, 1.0, 0.5, 41.20),
           40: (42.46, 1.0, 0.75, 40.06), 50: (43.36, 1.0, 0.75, 40.70)}
 THESIS_FITS = (("rolling=1.0,static=0.5", "1.0, 0.5"), ("rolling=1.0,static=0.75", "1.0, 0.75"))
+CAMPAIGN = Path(__file__).resolve().parents[2] / "examples" / "sugar-calibration.toml"
 
 
 def fail(msg):
@@ -51,6 +54,40 @@ def store_runs(db):
     return rows
 
 
+def campaign():
+    """The campaign's conditions [(rpm, measured angle)] and its screening (rpm, deg) or None."""
+    c = tomllib.loads(CAMPAIGN.read_text())
+    conditions = [(x["rpm"], x["angle_deg"]) for x in c["condition"]]
+    design = c.get("design", {})
+    if "screen_deg" not in design:
+        return conditions, None
+    rpms = sorted(r for r, _ in conditions)
+    return conditions, (design.get("screen_rpm", rpms[len(rpms) // 2]), design["screen_deg"])
+
+
+def missing_cell(d, point, rpm, by_rpm):
+    """What a speed without a record shows: '(screened out)' when the set's screening run missed
+    (docs/CALIBRATION.md, "Screening"), else how far the run's log says it has got, where its
+    folder exists (run number (set - 1) x conditions + the condition's place + 1, as
+    CampaignDriver::run_number), else None."""
+    conditions, screen = campaign()
+    if screen:
+        measured = dict(conditions)[screen[0]]
+        r = by_rpm.get(screen[0])
+        if r is not None and r[1] == "ok" and abs(r[2] - measured) > screen[1]:
+            return "(screened out)"
+    run = (point - 1) * len(conditions) + [c[0] for c in conditions].index(rpm) + 1
+    try:
+        log = (d / "runs" / f"run_{run:04d}" / "run.log").read_text()
+    except OSError:
+        return None
+    ticks = re.findall(r"\[(\w+)\] t = ([0-9.]+) / ([0-9.]+) s", log)
+    if not ticks:
+        return "(starting)"
+    phase, t, end = ticks[-1]
+    return f"(in flight, {'rotating' if phase == 'rotate' else phase}: t = {float(t):.2f} of {float(end):.2f} s)"
+
+
 def status(d):
     rows = store_runs(Path(d) / "campaign.sqlite")
     sets = {}
@@ -77,7 +114,7 @@ def status(d):
         for s in speeds:
             r = by_rpm.get(s)
             if r is None:
-                cells.append("-" if runs else "(in flight)")
+                cells.append(missing_cell(Path(d), point, s, by_rpm) or ("-" if runs else "(in flight)"))
             elif r[1] != "ok":
                 cells.append(f"failed: {r[7]}")
             else:
