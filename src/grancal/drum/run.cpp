@@ -53,8 +53,10 @@ class ProgressReporter {
     if (!force && since < (tty_ ? 0.5 : 30.0)) return;
     last_ = now;
     const double frac = t_end > 0.0 ? std::clamp(t / t_end, 0.0, 1.0) : 0.0;
+    // at the pace since the phase started in this process (a resumed run began at t0 > 0)
     const double elapsed = std::chrono::duration<double>(now - phase_start_).count();
-    const double eta = frac > 1e-6 ? elapsed * (1.0 - frac) / frac : 0.0;
+    const double done = t - phase_t0_;
+    const double eta = done > 1e-9 * std::max(1.0, t_end) ? elapsed * std::max(0.0, t_end - t) / done : 0.0;
     const std::string line = fmt::format("[{}] t = {:.4f} / {:.4f} s  {:5.1f}%  ETA {:4.0f} s  {:.3g} particle-steps/s", phase,
                                          t, t_end, 100.0 * frac, eta, particle_steps_per_s);
     if (tty_) std::fprintf(stderr, "\r%-100s", line.c_str());
@@ -62,7 +64,10 @@ class ProgressReporter {
     std::fflush(stderr);
     dirty_ = tty_;
   }
-  void start_phase() { phase_start_ = Clock::now(); }
+  void start_phase(double t0) {
+    phase_start_ = Clock::now();
+    phase_t0_ = t0;
+  }
   void end_line() {
     if (dirty_) std::fprintf(stderr, "\n");
     dirty_ = false;
@@ -71,6 +76,7 @@ class ProgressReporter {
  private:
   bool enabled_, tty_, dirty_ = false;
   Clock::time_point last_{}, phase_start_ = Clock::now();
+  double phase_t0_ = 0.0;  // simulated time at the phase's start in this process
 };
 
 enum class Phase : std::int32_t { fill = 0, settle = 1, rotate = 2, done = 3 };
@@ -303,7 +309,7 @@ class DrumRun {
   // Runs steps of `model` until done(), checking for interrupts, losses and checkpoints.
   template <typename Done, typename Observe>
   void advance(const Model& model, const char* phase, double t_end, Done done, Observe observe) {
-    progress_.start_phase();
+    progress_.start_phase(state_.time);
     auto last_checkpoint = Clock::now();
     while (!done()) {
       const auto t0 = Clock::now();
