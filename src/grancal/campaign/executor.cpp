@@ -132,8 +132,9 @@ int reap_finished(std::vector<RunningJob>& running, CampaignDriver& driver, Prog
       continue;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->start).count();
-    driver.finish(it->job, finish_job(it->job, *status, wall));
-    progress.job_finished(it->job, wall);
+    const JobOutcome outcome = finish_job(it->job, *status, wall);
+    driver.finish(it->job, outcome);
+    progress.job_finished(it->job, wall_cost_s(outcome));
     it = running.erase(it);
     ++finished;
   }

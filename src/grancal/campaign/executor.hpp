@@ -22,7 +22,8 @@ SlotPlan plan_slots(int cores, int jobs_wanted, int threads_wanted, int jobs_lef
 
 // Prints overall progress (done, running, failed, ETA), at most every interval. The ETA is
 // the wall time per run finished in this session (fills included, a speed ladder's runs
-// counted each) times the runs left, over the jobs that run at once.
+// counted each; a run continued from its checkpoint with all its tries, wall_cost_s) times the
+// runs left, over the jobs that run at once.
 class ProgressReporter {
  public:
   explicit ProgressReporter(int parallel, double interval_s = 2.0);

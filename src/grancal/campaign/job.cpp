@@ -65,6 +65,11 @@ Job job_from_json(const nlohmann::json& j) {
   return job;
 }
 
+double wall_cost_s(const JobOutcome& o) {
+  const auto w = o.summary.is_object() ? o.summary.find("wall_s") : o.summary.end();
+  return o.summary.is_object() && w != o.summary.end() && w->is_number() ? w->get<double>() : o.wall_s;
+}
+
 nlohmann::json to_json(const JobOutcome& o) {
   return {{"ok", o.ok}, {"message", o.message}, {"wall_s", o.wall_s}, {"summary", o.summary}};
 }

@@ -42,6 +42,10 @@ struct JobOutcome {
   nlohmann::json summary;             // RUNDIR/summary.json of a successful run
 };
 
+// The wall time the job's result cost: the child's own summary's (for a run continued from
+// its checkpoint, every try's up to its checkpoint), else the time its last child ran.
+double wall_cost_s(const JobOutcome& outcome);
+
 nlohmann::json to_json(const Job& job);
 Job job_from_json(const nlohmann::json& j);
 nlohmann::json to_json(const JobOutcome& outcome);

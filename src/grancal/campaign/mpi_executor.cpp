@@ -110,7 +110,7 @@ void run_mpi_coordinator(CampaignDriver& driver, const MpiSession& mpi) {
       if (it == in_flight.end()) throw Error("MPI: result from rank " + std::to_string(m.source) + ", which had no job");
       const JobOutcome outcome = outcome_from_json(nlohmann::json::parse(m.text));
       driver.finish(it->second, outcome);
-      progress.job_finished(it->second, outcome.wall_s);
+      progress.job_finished(it->second, wall_cost_s(outcome));
       report_due = true;
       in_flight.erase(it);
     }

@@ -124,6 +124,18 @@ TEST(RunFolder, AKilledRunContinuesFromItsCheckpointOnlyForTheSameJob) {
   EXPECT_EQ(child_arguments(stand_in, {1, 300.0}).back(), "1") << "no --checkpoint-every for a child that takes none";
 }
 
+// A continued run's cost is its summary's wall time (every try up to its checkpoint), not only
+// the last child's; without a summary (a failed job) it is the time the child ran.
+TEST(RunFolder, AContinuedRunCostsTheWallTimeOfAllItsTries) {
+  JobOutcome o;
+  o.wall_s = 120.0;
+  EXPECT_EQ(wall_cost_s(o), 120.0);
+  o.summary = {{"wall_s", 1500.0}};
+  EXPECT_EQ(wall_cost_s(o), 1500.0);
+  o.summary = {{"angle_deg", 40.0}};
+  EXPECT_EQ(wall_cost_s(o), 120.0);
+}
+
 // The MPI coordinator sends jobs as JSON: the resume arguments travel with them.
 TEST(RunFolder, AJobKeepsItsResumeArgumentsThroughJson) {
   const Job job = run_job("/tmp/out", 3, 0.5);
