@@ -3,7 +3,8 @@
 # runs die with the coordinator) continues that run from its last periodic checkpoint on
 # --resume instead of running it again from nothing, and the run's record is the one an
 # uninterrupted campaign gives (the same trajectory, so the same angle to the last digit);
-# Ctrl-C stops the campaign with its runs' checkpoints written and the resume command.
+# a damaged checkpoint makes the run start afresh; Ctrl-C stops the campaign with its runs'
+# checkpoints written and the resume command.
 # Usage: bash calibrate_checkpoint.sh <grancal> <repo-root>
 set -euo pipefail
 grancal=$1; root=$2
@@ -68,6 +69,32 @@ grep -q "resumed from .*checkpoint.bin at phase 2" "$run/run.log" || {
 sqlite3 "$out/campaign.sqlite" "$query" >"$work/parts.txt"
 diff "$work/whole.txt" "$work/parts.txt" || { echo "FAIL: the continued run's record differs from the uninterrupted one's"; exit 1; }
 
+# a checkpoint that the continued run refuses (here: cut short, as a full disk might leave it)
+# costs only the time: the run is started again from nothing, with a warning, and its record is
+# the uninterrupted one
+out=$work/damaged
+run=$out/runs/run_0001
+"$grancal" calibrate "$work/campaign.toml" --out "$out" --jobs 1 --no-answer --checkpoint-every 0.05 >"$work/d1.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 6000); do
+  [ -e "$run/checkpoint.bin" ] && [ -e "$run/vtk/particles_00002.vtp" ] && break
+  sleep 0.01
+done
+kill -KILL "$pid" 2>/dev/null || { cat "$work/d1.log"; echo "FAIL: the campaign ended before the kill"; exit 1; }
+wait "$pid" 2>/dev/null || true
+for _ in $(seq 1 500); do
+  pgrep -f -- "--out $run" >/dev/null || break
+  sleep 0.01
+done
+[ -s "$run/checkpoint.bin" ] || { echo "FAIL: no checkpoint to damage"; exit 1; }
+truncate -s 1000 "$run/checkpoint.bin"
+"$grancal" calibrate "$work/campaign.toml" --out "$out" --resume --jobs 1 --no-answer >"$work/d2.log" 2>&1 || {
+  cat "$work/d2.log"; echo "FAIL: the resume with a damaged checkpoint failed"; exit 1; }
+grep -q "run 1: its continuation from the checkpoint failed (exit status 2: .*checkpoint.*); starting it again from nothing" "$work/d2.log" || {
+  cat "$work/d2.log"; echo "FAIL: no warning that the damaged checkpoint was refused and the run started afresh"; exit 1; }
+sqlite3 "$out/campaign.sqlite" "$query" >"$work/damaged.txt"
+diff "$work/whole.txt" "$work/damaged.txt" || { echo "FAIL: the run started afresh differs from the uninterrupted one"; exit 1; }
+
 # Ctrl-C (SIGINT to the coordinator; SIGTERM goes the same way): the run in flight is asked to
 # write its checkpoint and stop, nothing is recorded for it, the campaign exits 2 with the
 # resume command, and --resume continues the run to the same record
@@ -97,4 +124,4 @@ diff "$work/whole.txt" "$work/ctrl-c.txt" || { echo "FAIL: the run continued aft
 rc=0; "$grancal" calibrate "$work/campaign.toml" --out "$work/bad" --checkpoint-every -1 >"$work/bad.log" 2>&1 || rc=$?
 [ "$rc" != 0 ] && grep -q -- "--checkpoint-every" "$work/bad.log" && [ ! -e "$work/bad/campaign.sqlite" ] || {
   cat "$work/bad.log"; echo "FAIL: --checkpoint-every -1 was not refused (exit $rc)"; exit 1; }
-echo "PASS: after kill -9 and after Ctrl-C the run went on from its checkpoint to the uninterrupted record: $(cut -d'|' -f3 "$work/whole.txt") deg"
+echo "PASS: after kill -9 and after Ctrl-C the run went on from its checkpoint, and after a damaged one started afresh, to the uninterrupted record: $(cut -d'|' -f3 "$work/whole.txt") deg"

@@ -61,6 +61,7 @@ struct RunningJob {
   Job job;
   ChildProcess child;
   std::chrono::steady_clock::time_point start;
+  bool continued = false;  // from the checkpoint a killed try left
 };
 
 RunningJob start_job(Job job, const LocalOptions& options) {
@@ -69,7 +70,7 @@ RunningJob start_job(Job job, const LocalOptions& options) {
   const auto args = child_arguments(job, {options.slots.threads_per_run, options.checkpoint_every_s}, resume);
   ChildProcess child = ChildProcess::start(options.exe, args, working_dir(job) / "run.log", resume);
   log::debug("started {} (pid {})", job.label(), child.pid());
-  return {std::move(job), child, std::chrono::steady_clock::now()};
+  return {std::move(job), child, std::chrono::steady_clock::now(), resume};
 }
 
 // Ctrl-C (SIGINT) or SIGTERM (a cluster's scheduler before its SIGKILL) while a local campaign
@@ -122,12 +123,23 @@ class SignalGuard {
                           resume_command.empty() ? "grancal calibrate CAMPAIGN --out DIR --resume" : resume_command));
 }
 
-// Collects finished children; returns how many finished.
-int reap_finished(std::vector<RunningJob>& running, CampaignDriver& driver, ProgressReporter& progress) {
+// Collects finished children; returns how many finished. A continued run that failed is
+// started again from nothing instead (prepare_job).
+int reap_finished(std::vector<RunningJob>& running, CampaignDriver& driver, ProgressReporter& progress,
+                  const LocalOptions& options) {
   int finished = 0;
   for (auto it = running.begin(); it != running.end();) {
     const std::optional<int> status = it->child.poll();
     if (!status) {
+      ++it;
+      continue;
+    }
+    if (it->continued && *status != 0) {
+      log::warn("{}: its continuation from the checkpoint failed ({}: {}); starting it again from nothing", it->job.label(),
+                *status > 128 ? fmt::format("signal {}", *status - 128) : fmt::format("exit status {}", *status),
+                last_error_line(it->job));
+      discard_checkpoint(it->job);
+      *it = start_job(std::move(it->job), options);
       ++it;
       continue;
     }
@@ -164,7 +176,7 @@ void run_local(CampaignDriver& driver, const LocalOptions& options) {
         if (driver.complete()) break;
         throw Error("campaign stalled: no job is ready and none is running");
       }
-      if (reap_finished(running, driver, progress) > 0) report_due = true;
+      if (reap_finished(running, driver, progress, options) > 0) report_due = true;
       else std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
   } catch (...) {

@@ -190,8 +190,14 @@ std::string bed_mismatch(const Job& settle_job) {
 
 std::vector<std::string> resume_arguments(const CampaignSpec& spec, const Job& job) {
   if (spec.experiment.kind != ExperimentKind::drum || job.kind == JobKind::settle) return {};
-  std::vector<std::string> a{"run", "--resume", job.dir.string()};
-  if (spec.experiment.early_stop_stderr) a.insert(a.end(), {"--early-stop-stderr", number(*spec.experiment.early_stop_stderr)});
+  // the case and every --set as the run was started, so the child checks that its checkpoint
+  // is of this case (its hash); the bed is in the checkpoint
+  std::vector<std::string> a;
+  for (std::size_t i = 0; i < job.args.size(); ++i) {
+    if (job.args[i] == "--from-bed" && i + 1 < job.args.size()) ++i;
+    else a.push_back(job.args[i]);
+  }
+  a.insert(a.end(), {"--resume", job.dir.string()});
   return a;
 }
 
@@ -219,6 +225,21 @@ bool resumable(const Job& job) {
 
 }  // namespace
 
+void discard_checkpoint(const Job& job) {
+  std::error_code ec;
+  std::filesystem::remove(checkpoint_file(job), ec);
+}
+
+std::string last_error_line(const Job& job) {
+  std::ifstream in(working_dir(job) / "run.log");
+  std::string line, last, error;
+  while (std::getline(in, line)) {
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
+    if (line.find("error:") != std::string::npos) error = line;
+  }
+  return error.empty() ? last : error;
+}
+
 bool prepare_job(const Job& job) {
   if (resumable(job)) return true;
   const std::filesystem::path dir = working_dir(job);
@@ -235,8 +256,7 @@ JobOutcome finish_job(const Job& job, int exit_status, double wall_s) {
   if (exit_status != 0) {
     o.message = exit_status > 128 ? fmt::format("killed by signal {}", exit_status - 128) : fmt::format("exit status {}", exit_status);
     o.message += " (log: " + (dir / "run.log").string() + ")";
-    std::error_code ec;  // a retry starts afresh, not from where this try failed
-    if (job.kind != JobKind::settle) std::filesystem::remove(checkpoint_file(job), ec);
+    if (job.kind != JobKind::settle) discard_checkpoint(job);  // a retry starts afresh, not from where this try failed
     return o;
   }
   if (job.kind == JobKind::settle) {

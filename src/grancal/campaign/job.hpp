@@ -62,7 +62,8 @@ std::filesystem::path checkpoint_file(const Job& job);
 // The child's arguments for a job of this campaign (without --out and --threads).
 std::vector<std::string> job_arguments(const CampaignSpec& spec, const Job& job, const std::filesystem::path& out);
 // The arguments that continue it from its checkpoint (Job::resume_args): a drum run's or
-// ladder's `run --resume RUNDIR`, with the early stop the case file does not hold.
+// ladder's arguments without --from-bed (the checkpoint holds the bed) and with --resume
+// RUNDIR; the child refuses a checkpoint of another case or other --set values (exit 2).
 std::vector<std::string> resume_arguments(const CampaignSpec& spec, const Job& job);
 
 // How a job's child is started: its threads, and the wall seconds between a run's checkpoints
@@ -84,8 +85,15 @@ std::filesystem::path working_dir(const Job& job);
 // record of the same arguments (RUNDIR/job.json, written here when the run starts: its
 // arguments and the grancal version) is continued: the folder is kept and this returns true,
 // and the child is started with resume_args. Otherwise what an earlier try left is removed,
-// the record written, and this returns false.
+// the record written, and this returns false. A continued run that fails (its checkpoint
+// refused: damaged, of another grancal or another case; or anything else) is started once more
+// from nothing by the executors before a failure is recorded.
 bool prepare_job(const Job& job);
+// Deletes the run's checkpoint: its next start is from nothing.
+void discard_checkpoint(const Job& job);
+// What a failed child said: the last line of its run.log that holds "error:", else its last
+// line ("" if none).
+std::string last_error_line(const Job& job);
 // Turns the child's exit status into an outcome: reads summary.json of a run, moves a
 // finished bed into place. exit_status is the exit code, or 128 + signal number. A run
 // that failed loses its checkpoint, so that a retry (--retry-failed) starts it afresh.

@@ -131,8 +131,14 @@ void run_mpi_worker(const MpiSession& mpi, const std::filesystem::path& exe, con
     try {
       const bool resume = prepare_job(job);
       if (resume) log::info("rank {}: {} continues from the checkpoint its killed try left", mpi.rank(), job.label());
-      ChildProcess child = ChildProcess::start(exe, child_arguments(job, child_settings, resume), working_dir(job) / "run.log", resume);
-      const int status = child.wait();
+      int status = ChildProcess::start(exe, child_arguments(job, child_settings, resume), working_dir(job) / "run.log", resume).wait();
+      if (resume && status != 0) {  // its checkpoint refused, or the run failed: once more from nothing
+        log::warn("rank {}: {}: its continuation from the checkpoint failed (status {}: {}); starting it again from nothing",
+                  mpi.rank(), job.label(), status, last_error_line(job));
+        discard_checkpoint(job);
+        prepare_job(job);
+        status = ChildProcess::start(exe, child_arguments(job, child_settings), working_dir(job) / "run.log").wait();
+      }
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       log::debug("rank {}: {} finished with status {}", mpi.rank(), job.label(), status);
       outcome = finish_job(job, status, wall);

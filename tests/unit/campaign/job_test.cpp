@@ -136,6 +136,24 @@ TEST(RunFolder, AContinuedRunCostsTheWallTimeOfAllItsTries) {
   EXPECT_EQ(wall_cost_s(o), 120.0);
 }
 
+// A drum run continues with the arguments it was started with (so the child checks its
+// checkpoint against that case and those --set values), less the bed, which the checkpoint
+// holds; a fill and a stand-in run do not continue.
+TEST(RunFolder, ARunContinuesWithItsOwnCaseAndSettingsLessTheBed) {
+  CampaignSpec spec;
+  spec.experiment.kind = ExperimentKind::drum;
+  Job job = run_job("/tmp/out", 3, 0.5);
+  job.args = {"run", "case.toml", "--set", "mu=0.5", "--from-bed", "/tmp/out/beds/set_001/settled_bed.bin",
+              "--early-stop-stderr", "0.3"};
+  EXPECT_EQ(resume_arguments(spec, job), (std::vector<std::string>{"run", "case.toml", "--set", "mu=0.5", "--early-stop-stderr",
+                                                                   "0.3", "--resume", job.dir.string()}));
+  Job fill = job;
+  fill.kind = JobKind::settle;
+  EXPECT_TRUE(resume_arguments(spec, fill).empty());
+  spec.experiment.kind = ExperimentKind::synthetic;
+  EXPECT_TRUE(resume_arguments(spec, job).empty());
+}
+
 // The MPI coordinator sends jobs as JSON: the resume arguments travel with them.
 TEST(RunFolder, AJobKeepsItsResumeArgumentsThroughJson) {
   const Job job = run_job("/tmp/out", 3, 0.5);
