@@ -32,6 +32,20 @@ rpm = 50
 angle_deg = 30
 uncertainty_deg = 0.5
 TOML
+# kill -9 the campaign PID, then wait (at most 5 s) until its runs, which die with it
+# (PR_SET_PDEATHSIG), are gone; fails if PID had already ended
+kill_campaign() {
+  local children c
+  children=$(cat /proc/"$1"/task/*/children 2>/dev/null || true)
+  kill -KILL "$1" 2>/dev/null || return 1
+  wait "$1" 2>/dev/null || true
+  for c in $children; do
+    for _ in $(seq 1 500); do
+      { [ -e /proc/"$c" ] && [ "$(cut -d' ' -f3 /proc/"$c"/stat 2>/dev/null)" != Z ]; } || break
+      sleep 0.01
+    done
+  done
+}
 query="SELECT run, status, angle_mean, angle_std, angle_stderr, angle_samples, regime, simulated_s FROM runs ORDER BY run"
 
 "$grancal" calibrate "$work/campaign.toml" --out "$work/whole" --jobs 1 --no-answer >"$work/whole.log" 2>&1 || {
@@ -47,12 +61,7 @@ for _ in $(seq 1 6000); do
   [ -e "$run/checkpoint.bin" ] && [ -e "$run/vtk/particles_00002.vtp" ] && break
   sleep 0.01
 done
-kill -KILL "$pid" 2>/dev/null || { cat "$work/first.log"; echo "FAIL: the campaign ended before the kill"; exit 1; }
-wait "$pid" 2>/dev/null || true
-for _ in $(seq 1 500); do  # the run dies with its parent (PR_SET_PDEATHSIG)
-  pgrep -f -- "--out $run" >/dev/null || break
-  sleep 0.01
-done
+kill_campaign "$pid" || { cat "$work/first.log"; echo "FAIL: the campaign ended before the kill"; exit 1; }
 [ ! -e "$run/summary.json" ] || { echo "FAIL: the run finished before the kill; nothing tested"; exit 1; }
 [ -s "$run/checkpoint.bin" ] || { cat "$run/run.log"; echo "FAIL: the killed run left no checkpoint"; exit 1; }
 [ -s "$run/job.json" ] || { echo "FAIL: the run's folder has no job.json"; exit 1; }
@@ -80,12 +89,7 @@ for _ in $(seq 1 6000); do
   [ -e "$run/checkpoint.bin" ] && [ -e "$run/vtk/particles_00002.vtp" ] && break
   sleep 0.01
 done
-kill -KILL "$pid" 2>/dev/null || { cat "$work/d1.log"; echo "FAIL: the campaign ended before the kill"; exit 1; }
-wait "$pid" 2>/dev/null || true
-for _ in $(seq 1 500); do
-  pgrep -f -- "--out $run" >/dev/null || break
-  sleep 0.01
-done
+kill_campaign "$pid" || { cat "$work/d1.log"; echo "FAIL: the campaign ended before the kill"; exit 1; }
 [ -s "$run/checkpoint.bin" ] || { echo "FAIL: no checkpoint to damage"; exit 1; }
 truncate -s 1000 "$run/checkpoint.bin"
 "$grancal" calibrate "$work/campaign.toml" --out "$out" --resume --jobs 1 --no-answer >"$work/d2.log" 2>&1 || {
