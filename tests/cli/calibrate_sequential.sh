@@ -114,17 +114,20 @@ echo "screening: $one of $all sets screened out (one run each), $two with both s
 
 # 1e. a measured angle that the start design's full sets stay below at one speed, where a set
 # screened out above the measured angle at the screening speed did not run: said as a note
-# naming that set, not warned of as beyond the box (the angle here rises with static friction
+# naming that set, at the start and in the answer, not warned of as beyond the box (the angle here rises with static friction
 # alone, 20 deg over the box; 10 rpm asks 49 deg, 30 rpm 40 deg +- 3: the sets with static
 # friction above about 0.58 are screened out above it, and the others reach at most 42 deg at 10 rpm)
 sed -e 's|^kind = "sequential"|kind = "sequential"\nscreen_deg = 3.0\nscreen_rpm = 30|' \
     -e 's|^angle = .*|angle = "30 + 20*static + 0.05*rpm"|' -e 's|^noise_deg = .*|noise_deg = 0.0|' \
     -e 's|^slipping_when = .*||' -e 's|^budget = 16|budget = 7|' \
     -e 's|^angle_deg = 45.5|angle_deg = 49.0|' -e 's|^angle_deg = 46.5|angle_deg = 40.0|' "$campaign" >"$work/reach.toml"
-"$grancal" calibrate "$work/reach.toml" --out "$work/reach" --jobs 2 --no-answer >"$work/reach.log" 2>&1 || { cat "$work/reach.log"; fail "the reach campaign failed"; }
+"$grancal" calibrate "$work/reach.toml" --out "$work/reach" --jobs 2 >"$work/reach.log" 2>&1 || { cat "$work/reach.log"; fail "the reach campaign failed"; }
 grep -q "condition 10 rpm: the measured angle 49 deg lies outside the .* deg the start design reached at this speed; but set(s) [0-9, ]*, screened out at 30 rpm above the measured angle there, did not run this speed" "$work/reach.log" \
   || { cat "$work/reach.log"; fail "no note of the screened-out sets above the measured angle"; }
 ! grep -q "warning: condition 10 rpm" "$work/reach.log" || { cat "$work/reach.log"; fail "warned of 10 rpm as beyond the box"; }
+# and the answer's note says the same (not "no parameter set in the box may reproduce it")
+grep -q "note: condition 10 rpm: .*screened out past the measured angle at 30 rpm, did not run this speed and may reach it" "$work/reach.log" \
+  || { cat "$work/reach.log"; fail "the answer's note does not name the screened-out sets"; }
 echo "reach: $(grep -o "but set(s) [0-9, ]*, screened out" "$work/reach.log")"
 
 # 2. the truth inside the 95 % region; a far point outside

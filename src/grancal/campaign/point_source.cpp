@@ -1,6 +1,8 @@
 #include "grancal/campaign/point_source.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "grancal/calibration/design.hpp"
 #include "grancal/campaign/store.hpp"
@@ -77,6 +79,24 @@ std::vector<calibration::SimulatedValue> simulated_values(const std::vector<RunR
     if (std::isfinite(r.first_avalanche_deg))
       out.push_back({r.params, r.rpm, observable_first_avalanche, r.first_avalanche_deg, 0.0, slipping, r.run});
   }
+  return out;
+}
+
+std::vector<int> screened_out_past(const CampaignSpec& spec, const std::vector<RunRecord>& records, double rpm, bool above) {
+  if (!(spec.design.screen_deg > 0.0) || !spec.design.screen_rpm || rpm == *spec.design.screen_rpm) return {};
+  const auto screen = std::find_if(spec.conditions.begin(), spec.conditions.end(),
+                                   [&](const Condition& c) { return c.rpm == *spec.design.screen_rpm; });
+  if (screen == spec.conditions.end()) return {};
+  std::set<int> past, here;
+  for (const RunRecord& r : records) {
+    if (r.status != "ok") continue;
+    if (r.rpm == rpm) here.insert(r.point);
+    const double beyond = above ? r.angle.mean - screen->angle_deg : screen->angle_deg - r.angle.mean;
+    if (r.rpm == screen->rpm && beyond > spec.design.screen_deg) past.insert(r.point);
+  }
+  std::vector<int> out;
+  for (int p : past)
+    if (!here.count(p)) out.push_back(p);
   return out;
 }
 

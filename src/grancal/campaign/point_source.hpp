@@ -52,6 +52,13 @@ std::optional<double> weighted_objective(const CampaignSpec& spec, const std::ve
 // 0), the upper (1) and lower (2) angles where finite, each with the angle's standard error.
 std::vector<calibration::SimulatedValue> simulated_values(const std::vector<RunRecord>& records);
 
+// With screening ([design] screen_deg), the sets whose screening run lay more than screen_deg
+// past the measured angle there on the given side (above or below it) and that have no run
+// at `rpm`: they were screened out and say nothing at that speed, so a measured angle at rpm
+// beyond the runs there may lie within their reach. Empty without screening, or at the
+// screening speed itself.
+std::vector<int> screened_out_past(const CampaignSpec& spec, const std::vector<RunRecord>& records, double rpm, bool above);
+
 // The source for a campaign's design kind.
 std::unique_ptr<PointSource> make_point_source(const CampaignSpec& spec);
 

@@ -82,10 +82,19 @@ json posterior_answer(const CampaignSpec& spec, const std::vector<RunRecord>& ru
     const std::string unit = u.empty() ? u : " " + u;
     if (!(lo <= hi))
       notes.push_back(fmt::format("condition {} rpm: no run simulated it; the surrogate extrapolates the {}", m.condition, name));
-    else if (m.value < lo - m.uncertainty || m.value > hi + m.uncertainty)
-      notes.push_back(fmt::format("condition {} rpm: the measured {} {}{} lies outside what any simulation reached "
-                                  "({:.2f}-{:.2f}{}); no parameter set in the box may reproduce it", m.condition, name,
-                                  m.value, unit, lo, hi, unit));
+    else if (m.value < lo - m.uncertainty || m.value > hi + m.uncertainty) {
+      const std::vector<int> screened =
+          m.observable == observable_angle ? screened_out_past(spec, used, m.condition, m.value > hi) : std::vector<int>{};
+      notes.push_back(
+          screened.empty()
+              ? fmt::format("condition {} rpm: the measured {} {}{} lies outside what any simulation reached "
+                            "({:.2f}-{:.2f}{}); no parameter set in the box may reproduce it",
+                            m.condition, name, m.value, unit, lo, hi, unit)
+              : fmt::format("condition {} rpm: the measured {} {}{} lies outside what the simulations at this speed reached "
+                            "({:.2f}-{:.2f}{}); set(s) {}, screened out past the measured angle at {} rpm, did not run this "
+                            "speed and may reach it",
+                            m.condition, name, m.value, unit, lo, hi, unit, fmt::join(screened, ", "), *spec.design.screen_rpm));
+    }
   }
   calibration::PosteriorOptions po;
   po.names = spec.parameter_names();

@@ -92,30 +92,21 @@ class SequentialSource final : public PointSource {
                 design_.last_overlap(), design_.last_surrogate_share());
     if (design_.done()) log::info("sequential design: {}", design_.stop_reason());
   }
-  // A measured angle beyond every angle the start design reached at that speed. With
-  // screening, a set screened out ran the screening speed alone: one that missed there on the
-  // same side (above a measured angle that the runs at this speed stay below, or below one
-  // they stay above) may well reach this speed's angle, so that is said instead of a warning.
+  // A measured angle beyond every angle the start design reached at that speed; where sets
+  // screened out past it at the screening speed did not run this speed (screened_out_past),
+  // they may well reach it, and that is said instead of a warning.
   void warn_unreached() const {
-    const Condition* screen = nullptr;
-    for (const Condition& c : spec_.conditions)
-      if (spec_.design.screen_deg > 0.0 && spec_.design.screen_rpm && c.rpm == *spec_.design.screen_rpm) screen = &c;
     for (const Condition& c : spec_.conditions) {
       double lo = INFINITY, hi = -INFINITY;
       for (const RunRecord& r : all_)
         if (r.status == "ok" && r.rpm == c.rpm) lo = std::min(lo, r.angle.mean), hi = std::max(hi, r.angle.mean);
       if (!(lo <= hi) || (c.angle_deg >= lo && c.angle_deg <= hi)) continue;
       const bool above = c.angle_deg > hi;
-      std::vector<int> missed;  // start sets screened out on that side
-      if (screen && &c != screen)
-        for (const RunRecord& r : all_)
-          if (r.status == "ok" && r.rpm == screen->rpm &&
-              (above ? r.angle.mean - screen->angle_deg : screen->angle_deg - r.angle.mean) > spec_.design.screen_deg)
-            missed.push_back(r.point);
+      const std::vector<int> missed = screened_out_past(spec_, all_, c.rpm, above);
       if (!missed.empty())
         log::info("condition {} rpm: the measured angle {} deg lies outside the {:.1f}-{:.1f} deg the start design reached "
                   "at this speed; but set(s) {}, screened out at {} rpm {} the measured angle there, did not run this speed",
-                  c.rpm, c.angle_deg, lo, hi, fmt::join(missed, ", "), screen->rpm, above ? "above" : "below");
+                  c.rpm, c.angle_deg, lo, hi, fmt::join(missed, ", "), *spec_.design.screen_rpm, above ? "above" : "below");
       else
         log::warn("condition {} rpm: the measured angle {} deg lies outside the {:.1f}-{:.1f} deg the start design reached; "
                   "the design looks at the edges of the box, and if no run reaches it the posterior piles up there",

@@ -57,5 +57,40 @@ TEST(WeightedObjective, IsTheWeightedSumOfSquaredNormalisedErrors) {
   EXPECT_FALSE(weighted_objective(spec, {a, b}).has_value());
 }
 
+// With screening, the sets screened out past the measured angle at the screening speed (on the
+// side asked) that have no run at the speed asked: they say nothing there.
+TEST(ScreenedOutPast, NamesTheSetsScreenedOutOnThatSideThatDidNotRunThatSpeed) {
+  CampaignSpec spec;
+  spec.conditions = {Condition{}, Condition{}};
+  spec.conditions[0].rpm = 10;
+  spec.conditions[0].angle_deg = 49.0;
+  spec.conditions[1].rpm = 30;
+  spec.conditions[1].angle_deg = 40.0;
+  spec.design.screen_deg = 3.0;
+  spec.design.screen_rpm = 30.0;
+  auto run = [](int point, double rpm, double angle) {
+    RunRecord r;
+    r.point = point;
+    r.rpm = rpm;
+    r.status = "ok";
+    r.angle.mean = angle;
+    return r;
+  };
+  const std::vector<RunRecord> runs = {
+      run(1, 30, 45.0),                     // 5 deg above at 30 rpm: screened out, no 10 rpm run
+      run(2, 30, 41.0), run(2, 10, 40.0),   // passed
+      run(3, 30, 35.0),                     // 5 deg below: screened out
+      run(4, 30, 43.5), run(4, 10, 42.0),   // 3.5 deg above but ran 10 rpm (an older campaign without screening)
+      run(5, 30, 43.0)};                    // exactly 3 deg above: within the screen
+  EXPECT_EQ(screened_out_past(spec, runs, 10, true), (std::vector<int>{1}));
+  EXPECT_EQ(screened_out_past(spec, runs, 10, false), (std::vector<int>{3}));
+  EXPECT_TRUE(screened_out_past(spec, runs, 30, true).empty()) << "the screening speed itself";
+  std::vector<RunRecord> failed = runs;
+  failed[0].status = "failed";
+  EXPECT_TRUE(screened_out_past(spec, failed, 10, true).empty());
+  spec.design.screen_deg = 0.0;
+  EXPECT_TRUE(screened_out_past(spec, runs, 10, true).empty()) << "no screening";
+}
+
 }  // namespace
 }  // namespace grancal::campaign
