@@ -128,6 +128,7 @@ class SignalGuard {
 int reap_finished(std::vector<RunningJob>& running, CampaignDriver& driver, ProgressReporter& progress,
                   const LocalOptions& options) {
   int finished = 0;
+  std::vector<Job> again;
   for (auto it = running.begin(); it != running.end();) {
     const std::optional<int> status = it->child.poll();
     if (!status) {
@@ -139,8 +140,8 @@ int reap_finished(std::vector<RunningJob>& running, CampaignDriver& driver, Prog
                 *status > 128 ? fmt::format("signal {}", *status - 128) : fmt::format("exit status {}", *status),
                 last_error_line(it->job));
       discard_checkpoint(it->job);
-      *it = start_job(std::move(it->job), options);
-      ++it;
+      again.push_back(std::move(it->job));
+      it = running.erase(it);
       continue;
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->start).count();
@@ -150,6 +151,7 @@ int reap_finished(std::vector<RunningJob>& running, CampaignDriver& driver, Prog
     it = running.erase(it);
     ++finished;
   }
+  for (Job& job : again) running.push_back(start_job(std::move(job), options));
   return finished;
 }
 
