@@ -68,7 +68,7 @@ kill_campaign "$pid" || { cat "$work/first.log"; echo "FAIL: the campaign ended 
 
 "$grancal" calibrate "$work/campaign.toml" --out "$out" --resume --jobs 1 --no-answer >"$work/second.log" 2>&1 || {
   cat "$work/second.log"; echo "FAIL: the resumed campaign failed"; exit 1; }
-grep -q "run 1 continues from the checkpoint its killed try left" "$work/second.log" || {
+grep -q "run 1 continues from the checkpoint its earlier try left" "$work/second.log" || {
   cat "$work/second.log"; echo "FAIL: the resumed campaign did not continue the run from its checkpoint"; exit 1; }
 grep -q "resumed from .*checkpoint.bin at phase 2" "$run/run.log" || {
   cat "$run/run.log"; echo "FAIL: the run's log does not show a resume in its rotation"; exit 1; }

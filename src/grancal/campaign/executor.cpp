@@ -61,12 +61,12 @@ struct RunningJob {
   Job job;
   ChildProcess child;
   std::chrono::steady_clock::time_point start;
-  bool continued = false;  // from the checkpoint a killed try left
+  bool continued = false;  // from the checkpoint an earlier (killed or stopped) try left
 };
 
 RunningJob start_job(Job job, const LocalOptions& options) {
   const bool resume = prepare_job(job);
-  if (resume) log::info("{} continues from the checkpoint its killed try left ({})", job.label(), checkpoint_file(job).string());
+  if (resume) log::info("{} continues from the checkpoint its earlier try left ({})", job.label(), checkpoint_file(job).string());
   const auto args = child_arguments(job, {options.slots.threads_per_run, options.checkpoint_every_s}, resume);
   ChildProcess child = ChildProcess::start(options.exe, args, working_dir(job) / "run.log", resume);
   log::debug("started {} (pid {})", job.label(), child.pid());

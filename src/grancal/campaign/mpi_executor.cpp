@@ -130,7 +130,7 @@ void run_mpi_worker(const MpiSession& mpi, const std::filesystem::path& exe, con
     JobOutcome outcome;
     try {
       const bool resume = prepare_job(job);
-      if (resume) log::info("rank {}: {} continues from the checkpoint its killed try left", mpi.rank(), job.label());
+      if (resume) log::info("rank {}: {} continues from the checkpoint its earlier try left", mpi.rank(), job.label());
       int status = ChildProcess::start(exe, child_arguments(job, child_settings, resume), working_dir(job) / "run.log", resume).wait();
       if (resume && status != 0) {  // its checkpoint refused, or the run failed: once more from nothing
         log::warn("rank {}: {}: its continuation from the checkpoint failed (status {}: {}); starting it again from nothing",
