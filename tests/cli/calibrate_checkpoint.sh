@@ -46,6 +46,19 @@ kill_campaign() {
     done
   done
 }
+# kill_during_rotation OUT LOG: starts the campaign into OUT with a checkpoint every 0.05 s
+# and kills it (kill_campaign) once its run has written a checkpoint in the rotation (a VTK
+# frame after the first)
+kill_during_rotation() {
+  local run=$1/runs/run_0001 pid
+  "$grancal" calibrate "$work/campaign.toml" --out "$1" --jobs 1 --no-answer --checkpoint-every 0.05 >"$2" 2>&1 &
+  pid=$!
+  for _ in $(seq 1 6000); do
+    [ -e "$run/checkpoint.bin" ] && [ -e "$run/vtk/particles_00002.vtp" ] && break
+    sleep 0.01
+  done
+  kill_campaign "$pid" || { cat "$2"; echo "FAIL: the campaign ended before the kill"; exit 1; }
+}
 query="SELECT run, status, angle_mean, angle_std, angle_stderr, angle_samples, regime, simulated_s FROM runs ORDER BY run"
 
 "$grancal" calibrate "$work/campaign.toml" --out "$work/whole" --jobs 1 --no-answer >"$work/whole.log" 2>&1 || {
@@ -54,14 +67,7 @@ sqlite3 "$work/whole/campaign.sqlite" "$query" >"$work/whole.txt"
 
 out=$work/parts
 run=$out/runs/run_0001
-"$grancal" calibrate "$work/campaign.toml" --out "$out" --jobs 1 --no-answer --checkpoint-every 0.05 >"$work/first.log" 2>&1 &
-pid=$!
-# kill the coordinator once the run has written a checkpoint in its rotation (a VTK frame after the first)
-for _ in $(seq 1 6000); do
-  [ -e "$run/checkpoint.bin" ] && [ -e "$run/vtk/particles_00002.vtp" ] && break
-  sleep 0.01
-done
-kill_campaign "$pid" || { cat "$work/first.log"; echo "FAIL: the campaign ended before the kill"; exit 1; }
+kill_during_rotation "$out" "$work/first.log"
 [ ! -e "$run/summary.json" ] || { echo "FAIL: the run finished before the kill; nothing tested"; exit 1; }
 [ -s "$run/checkpoint.bin" ] || { cat "$run/run.log"; echo "FAIL: the killed run left no checkpoint"; exit 1; }
 [ -s "$run/job.json" ] || { echo "FAIL: the run's folder has no job.json"; exit 1; }
@@ -83,13 +89,7 @@ diff "$work/whole.txt" "$work/parts.txt" || { echo "FAIL: the continued run's re
 # the uninterrupted one
 out=$work/damaged
 run=$out/runs/run_0001
-"$grancal" calibrate "$work/campaign.toml" --out "$out" --jobs 1 --no-answer --checkpoint-every 0.05 >"$work/d1.log" 2>&1 &
-pid=$!
-for _ in $(seq 1 6000); do
-  [ -e "$run/checkpoint.bin" ] && [ -e "$run/vtk/particles_00002.vtp" ] && break
-  sleep 0.01
-done
-kill_campaign "$pid" || { cat "$work/d1.log"; echo "FAIL: the campaign ended before the kill"; exit 1; }
+kill_during_rotation "$out" "$work/d1.log"
 [ -s "$run/checkpoint.bin" ] || { echo "FAIL: no checkpoint to damage"; exit 1; }
 truncate -s 1000 "$run/checkpoint.bin"
 "$grancal" calibrate "$work/campaign.toml" --out "$out" --resume --jobs 1 --no-answer >"$work/d2.log" 2>&1 || {
