@@ -121,6 +121,18 @@ def status(d):
                 cells.append(f"{number(r[2])} +- {number(r[3])} ({r[4] or '-'}; {number(r[5])} s, {number(r[6] / 60, 0)} min)")
         print(f"| {point} | {params.get('rolling', float('nan')):.3f}, {params.get('static', float('nan')):.3f} | "
               + " | ".join(cells) + " |")
+    # the sequential design's state: its last report of a set entering the posterior, and why it stopped
+    design = [line for line in read_lines(Path(d) / "console.log")
+              if re.match(r"sequential design: (set \d+ done \(|the 95 % credible region|budget of)", line)]
+    if design:
+        print(f"\nDesign, last reported (console.log): {design[-1].removeprefix('sequential design: ')}")
+
+
+def read_lines(path):
+    try:
+        return Path(path).read_text().splitlines()
+    except OSError:
+        return []
 
 
 def stop_reason(log):
