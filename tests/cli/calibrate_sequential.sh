@@ -3,7 +3,8 @@
 # campaign stops within its budget, the truth lies inside the 95 % credible region
 # (--credibility), the console says what is pinned; a second process on the running
 # campaign's folder is refused; a SIGKILL in the middle and --resume lose and repeat
-# nothing, also when the kill leaves a start set half done; two sets in flight place the same
+# nothing, also when the kill leaves a start set half done, and the store alone resumes in a new
+# folder to the same runs; two sets in flight place the same
 # sets whatever the timing; screening runs far sets at one speed; bad input is refused before any
 # run (a budget below the start design, bounds that exclude every stored run, bad
 # --credibility points).
@@ -35,6 +36,7 @@ kill -KILL "$pid" 2>/dev/null || { cat "$work/first.log"; fail "the campaign end
 wait "$pid" 2>/dev/null
 before=$(sqlite3 "$db" "SELECT count(*) FROM runs")
 sqlite3 "$db" "SELECT run, finished_at, angle_mean FROM runs ORDER BY run" >"$work/kept.txt"
+mkdir "$work/moved" && sqlite3 "$db" ".backup '$work/moved/campaign.sqlite'"  # the store alone, for 1f
 "$grancal" calibrate "$campaign" --out "$out" --resume --jobs 2 >"$work/second.log" 2>&1 || { cat "$work/second.log"; fail "resume failed"; }
 grep -q "resume: $before runs finished earlier are kept" "$work/second.log" || { cat "$work/second.log"; fail "resume did not keep the runs"; }
 kept=$(sqlite3 "$db" "SELECT run, finished_at, angle_mean FROM runs ORDER BY run" | grep -Fxf "$work/kept.txt" | wc -l)
@@ -48,6 +50,19 @@ grep -q "sequential design: " "$work/second.log" || { cat "$work/second.log"; fa
 grep -q "Posterior over the parameters" "$work/second.log" || { cat "$work/second.log"; fail "no posterior on the console"; }
 grep -q "sliding friction only bounded below" "$work/second.log" || { cat "$work/second.log"; fail "no identifiability sentence for static friction"; }
 [ -s "$out/calibration.json" ] || fail "no calibration.json"
+
+# 1f. the store alone in a new folder (campaign.sqlite as the kill left it, without the run and
+# bed folders: what validation/thesis-calibration --save keeps in git): --resume goes on from
+# it, keeps its runs and ends with the same runs as the resume in the campaign's own folder
+"$grancal" calibrate "$campaign" --out "$work/moved" --resume --jobs 2 >"$work/moved.log" 2>&1 \
+  || { cat "$work/moved.log"; fail "resume from the store alone failed"; }
+grep -q "resume: $before runs finished earlier are kept" "$work/moved.log" || { cat "$work/moved.log"; fail "resume from the store alone did not keep its runs"; }
+runs_of() { sqlite3 "$1" "SELECT run, point, condition_rpm, parameters, status, angle_mean, angle_stderr, regime FROM runs ORDER BY run"; }
+if [ "$(runs_of "$work/moved/campaign.sqlite")" != "$(runs_of "$db")" ]; then
+  diff <(runs_of "$db") <(runs_of "$work/moved/campaign.sqlite")
+  fail "resumed from the store alone, the campaign ended with other runs than resumed in its own folder"
+fi
+echo "the store alone resumed to the same $total runs"
 
 # 1b. killed while a start set is half done (one of its two speeds stored), resumed: that set is
 # finished, not proposed a second time (the same parameters under a new number), and no two
