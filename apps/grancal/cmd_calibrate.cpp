@@ -123,7 +123,11 @@ void add_calibrate_command(CLI::App& app) {
   sub->add_option("--credibility", *credibility,
                   "name=value,... (the campaign's parameter names): print the smallest credible level whose region holds "
                   "this point, from --out DIR's calibration.json (0 at the most probable point, near 1 far outside); runs nothing");
-  sub->add_flag("--json", *json, "With --credibility: print {\"credibility\": x}");
+  sub->add_flag("--answer-so-far", opts->answer_so_far,
+                "Print the answer of the runs --out DIR's store holds now (also while the campaign runs elsewhere); "
+                "runs nothing, writes nothing");
+  sub->add_flag("--json", *json,
+                "With --credibility: print {\"credibility\": x}; with --answer-so-far: print the calibration.json document");
   sub->callback([opts, quiet, dry, credibility, json] {
     if (*quiet) log::set_level(log::Level::warn);
     if (!credibility->empty()) {
@@ -133,11 +137,14 @@ void add_calibrate_command(CLI::App& app) {
       else std::printf("credibility %.4g: the point lies on the boundary of the %.1f %% credible region\n", c, 100.0 * c);
       return;
     }
-    if (*json) throw CLI::ValidationError("--json", "only with --credibility");
+    if (*json && !opts->answer_so_far) throw CLI::ValidationError("--json", "only with --credibility or --answer-so-far");
+    opts->json = *json;
     if (!std::isfinite(opts->checkpoint_every_s) || opts->checkpoint_every_s < 0.0)
       throw CLI::ValidationError("--checkpoint-every", fmt::format("{}: expected wall seconds >= 0 (0: no checkpoints)",
                                                                    opts->checkpoint_every_s));
     if (opts->campaign.empty()) throw CLI::ValidationError("campaign", "a campaign file is required (or --credibility with --out)");
+    if (opts->answer_so_far && (opts->resume || *dry || opts->check_only))
+      throw CLI::ValidationError("--answer-so-far", "runs nothing: not with --resume, --dry-run or --check");
     if (*dry) {
       dry_run(*opts);
       return;

@@ -4,7 +4,7 @@
 # (--credibility), the console says what is pinned; a second process on the running
 # campaign's folder is refused; a SIGKILL in the middle and --resume lose and repeat
 # nothing, also when the kill leaves a start set half done, and the store alone resumes in a new
-# folder to the same runs; two sets in flight place the same
+# folder to the same runs; --answer-so-far reads the posterior of a store without writing; two sets in flight place the same
 # sets whatever the timing; screening runs far sets at one speed; bad input is refused before any
 # run (a budget below the start design, bounds that exclude every stored run, bad
 # --credibility points).
@@ -37,6 +37,14 @@ wait "$pid" 2>/dev/null
 before=$(sqlite3 "$db" "SELECT count(*) FROM runs")
 sqlite3 "$db" "SELECT run, finished_at, angle_mean FROM runs ORDER BY run" >"$work/kept.txt"
 mkdir "$work/moved" && sqlite3 "$db" ".backup '$work/moved/campaign.sqlite'"  # the store alone, for 1f
+# 1g. --answer-so-far on the killed campaign's store: the posterior of the runs it holds, and
+# nothing written into the folder
+ok_runs=$(sqlite3 "$db" "SELECT count(*) FROM runs WHERE status = 'ok'")
+"$grancal" calibrate "$campaign" --out "$out" --answer-so-far >"$work/sofar.log" 2>&1 || { cat "$work/sofar.log"; fail "--answer-so-far failed"; }
+grep -q "Answer so far from .* ($ok_runs successful runs in" "$work/sofar.log" || { cat "$work/sofar.log"; fail "--answer-so-far: not the $ok_runs runs of the store"; }
+grep -q "Posterior over the parameters (prior uniform over the bounds; $before runs)" "$work/sofar.log" \
+  || { cat "$work/sofar.log"; fail "--answer-so-far: no posterior of the $before stored runs"; }
+[ ! -e "$out/calibration.json" ] && [ ! -e "$out/runs.csv" ] || fail "--answer-so-far wrote into the campaign's folder"
 "$grancal" calibrate "$campaign" --out "$out" --resume --jobs 2 >"$work/second.log" 2>&1 || { cat "$work/second.log"; fail "resume failed"; }
 grep -q "resume: $before runs finished earlier are kept" "$work/second.log" || { cat "$work/second.log"; fail "resume did not keep the runs"; }
 kept=$(sqlite3 "$db" "SELECT run, finished_at, angle_mean FROM runs ORDER BY run" | grep -Fxf "$work/kept.txt" | wc -l)
@@ -63,6 +71,20 @@ if [ "$(runs_of "$work/moved/campaign.sqlite")" != "$(runs_of "$db")" ]; then
   fail "resumed from the store alone, the campaign ended with other runs than resumed in its own folder"
 fi
 echo "the store alone resumed to the same $total runs"
+# 1g (cont.). On the complete campaign, --answer-so-far --json is the answer calibrate wrote at its end;
+# a campaign file of another definition (another design seed) is refused
+"$grancal" calibrate "$campaign" --out "$out" --answer-so-far --json >"$work/sofar.json" 2>"$work/sofar.err" \
+  || { cat "$work/sofar.err"; fail "--answer-so-far --json failed"; }
+python3 - "$work/sofar.json" "$out/calibration.json" <<'PY' || fail "--answer-so-far --json differs from calibration.json on the complete campaign"
+import json, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+keys = ("posterior", "identifiability", "per_condition_best")
+sys.exit(0 if all(a["analysis"][k] == b["analysis"][k] for k in keys) and a["so_far"]["runs_ok"] == b["campaign"]["runs"] else 1)
+PY
+sed -e 's|^seed = 3|seed = 4|' "$campaign" >"$work/other.toml"
+"$grancal" calibrate "$work/other.toml" --out "$out" --answer-so-far >"$work/log" 2>&1
+[ $? = 2 ] && grep -q "belongs to another campaign definition" "$work/log" || { cat "$work/log"; fail "--answer-so-far of another campaign definition: no refusal"; }
+echo "--answer-so-far: the posterior of the $before runs after the kill, and the written answer at the end"
 
 # 1b. killed while a start set is half done (one of its two speeds stored), resumed: that set is
 # finished, not proposed a second time (the same parameters under a new number), and no two

@@ -1,8 +1,10 @@
 #include "grancal/campaign/calibrate.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cstdio>
+#include <set>
 #include <thread>
 
 #include "grancal/campaign/campaign_spec.hpp"
@@ -118,9 +120,49 @@ int coordinate(const CalibrateOptions& o, const MpiSession& mpi) {
   return finish(*setup, driver, o);
 }
 
+// `--answer-so-far`: the answer of the runs the store holds now, read-only, so that it may be
+// asked while the campaign runs in another process (SQLite readers do not block its writer);
+// writes nothing. A set still in flight enters with the speeds it has finished.
+int answer_so_far(const CalibrateOptions& o) {
+  const CampaignSpec spec = load_campaign(o.campaign);
+  const std::filesystem::path db = default_out(o) / "campaign.sqlite";
+  const Store store = Store::open_read_only(db);
+  const std::string stored = store.definition_hash(), expected = definition_hash(spec);
+  if (stored != expected)
+    throw Error(fmt::format("--answer-so-far: '{}' belongs to another campaign definition than '{}' (stored hash {}, "
+                            "this campaign {})", db.string(), spec.file.string(), stored, expected));
+  const std::vector<RunRecord> runs = store.runs();
+  std::set<int> with_runs;
+  int ok = 0;
+  for (const RunRecord& r : runs)
+    if (r.status == "ok") {
+      ++ok;
+      with_runs.insert(r.point);
+    }
+  std::vector<int> waiting;  // handed out, nothing finished yet
+  for (const StoredSet& s : store.sets())
+    if (!with_runs.contains(s.point)) waiting.push_back(s.point);
+  nlohmann::json doc = answer_document(spec, runs);
+  doc["so_far"] = {{"store", db.string()}, {"runs_ok", ok}, {"sets", with_runs.size()}, {"sets_without_runs", waiting}};
+  if (o.json) {
+    std::printf("%s\n", doc.dump(2).c_str());
+    return 0;
+  }
+  std::printf("%s", fmt::format("Answer so far from {} ({} successful runs in {} parameter sets{}; a set in flight enters "
+                                "with the speeds it has finished; nothing written)\n\n",
+                                db.string(), ok, with_runs.size(),
+                                waiting.empty() ? std::string()
+                                                : fmt::format("; set(s) {} handed out with no run finished yet",
+                                                              fmt::join(waiting, ", ")))
+                        .c_str());
+  std::fputs(answer_table(spec, doc["analysis"]).c_str(), stdout);
+  return 0;
+}
+
 }  // namespace
 
 int calibrate(const CalibrateOptions& o) {
+  if (o.answer_so_far) return answer_so_far(o);
   if (o.check_only) {
     const CampaignSpec spec = load_campaign(o.campaign);
     check_case_keys(spec);

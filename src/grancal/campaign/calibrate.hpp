@@ -20,6 +20,8 @@ struct CalibrateOptions {
   double checkpoint_every_s = 300.0;  // wall seconds between a run's checkpoints (0: none)
   bool analyse = true;              // write the answer at the end
   bool check_only = false;          // read and check the campaign (and the base case), run nothing
+  bool answer_so_far = false;       // answer from the runs DIR's store holds now (read-only), run nothing
+  bool json = false;                // with answer_so_far: print the calibration.json document instead of the table
   std::filesystem::path executable; // empty: this binary (/proc/self/exe)
   // Called on the coordinator after every recorded run and once at the end (complete = true,
   // after the answer is written); `grancal calibrate` rewrites the campaign's report page.

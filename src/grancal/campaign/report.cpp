@@ -128,8 +128,7 @@ std::string answer_table(const CampaignSpec& spec, const nlohmann::json& a) {
   return out;
 }
 
-nlohmann::json write_answer(const CampaignSpec& spec, const std::vector<RunRecord>& runs, const std::filesystem::path& out) {
-  write_file_atomically(out / "runs.csv", runs_csv(spec, runs));
+nlohmann::json answer_document(const CampaignSpec& spec, const std::vector<RunRecord>& runs) {
   nlohmann::json doc;
   doc["schema_version"] = output_schema_version;  // docs/OUTPUTS.md
   doc["campaign"] = {{"name", spec.name}, {"file", spec.file.string()}, {"design", to_string(spec.design.kind)},
@@ -144,6 +143,12 @@ nlohmann::json write_answer(const CampaignSpec& spec, const std::vector<RunRecor
          {"uncertainty_deg", c.uncertainty_deg.value_or(0.0)}, {"measurement", c.photos->record}});
   }
   doc["analysis"] = analyse_campaign(spec, runs);
+  return doc;
+}
+
+nlohmann::json write_answer(const CampaignSpec& spec, const std::vector<RunRecord>& runs, const std::filesystem::path& out) {
+  const nlohmann::json doc = answer_document(spec, runs);
+  write_file_atomically(out / "runs.csv", runs_csv(spec, runs));
   write_file_atomically(out / "calibration.json", doc.dump(2) + "\n");
   return doc["analysis"];
 }

@@ -22,6 +22,9 @@ nlohmann::json analyse_campaign(const CampaignSpec& spec, const std::vector<RunR
 // The console summary of an analysis (Table 7 layout first).
 std::string answer_table(const CampaignSpec& spec, const nlohmann::json& analysis);
 
+// The calibration.json document (the campaign's description and its analysis), written nowhere.
+nlohmann::json answer_document(const CampaignSpec& spec, const std::vector<RunRecord>& runs);
+
 // Writes runs.csv and calibration.json (atomically) into out and returns the analysis.
 nlohmann::json write_answer(const CampaignSpec& spec, const std::vector<RunRecord>& runs, const std::filesystem::path& out);
 

@@ -202,6 +202,7 @@ std::vector<std::string> Store::parameter_names() const {
 }
 
 std::string Store::campaign_name() const { return meta_value(db_, "campaign_name"); }
+std::string Store::definition_hash() const { return meta_value(db_, "definition_hash"); }
 
 Store::Store(Store&& other) noexcept : db_(other.db_), file_(std::move(other.file_)) { other.db_ = nullptr; }
 Store& Store::operator=(Store&& other) noexcept {

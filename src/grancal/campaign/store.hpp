@@ -71,6 +71,7 @@ class Store {
   std::vector<StoredSet> sets() const;  // by number; none in a database written before the table
   std::vector<std::string> parameter_names() const;
   std::string campaign_name() const;
+  std::string definition_hash() const;  // of the campaign definition that created it
   const std::filesystem::path& file() const { return file_; }
 
  private:
