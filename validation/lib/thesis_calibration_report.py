@@ -65,17 +65,23 @@ def campaign():
     return conditions, (design.get("screen_rpm", rpms[len(rpms) // 2]), design["screen_deg"])
 
 
+def screened_out(runs, conditions, screen):
+    """Whether a set's screening run missed the measured angle there by more than the screen
+    (runs as (rpm, status, mean, ...)): the set is then complete with that one speed."""
+    if not screen:
+        return False
+    r = {x[0]: x for x in runs}.get(screen[0])
+    return r is not None and r[1] == "ok" and abs(r[2] - dict(conditions)[screen[0]]) > screen[1]
+
+
 def missing_cell(d, point, rpm, by_rpm):
     """What a speed without a record shows: '(screened out)' when the set's screening run missed
     (docs/CALIBRATION.md, "Screening"), else how far the run's log says it has got, where its
     folder exists (run number (set - 1) x conditions + the condition's place + 1, as
     CampaignDriver::run_number), else None."""
     conditions, screen = campaign()
-    if screen:
-        measured = dict(conditions)[screen[0]]
-        r = by_rpm.get(screen[0])
-        if r is not None and r[1] == "ok" and abs(r[2] - measured) > screen[1]:
-            return "(screened out)"
+    if screened_out(list(by_rpm.values()), conditions, screen):
+        return "(screened out)"
     run = (point - 1) * len(conditions) + [c[0] for c in conditions].index(rpm) + 1
     try:
         log = (d / "runs" / f"run_{run:04d}" / "run.log").read_text()
@@ -97,9 +103,12 @@ def status(d):
     if not rows:
         print("no run has finished yet")
         return
-    print(f"{len(rows)} runs finished in {len(sets)} parameter sets "
-          f"({sum(1 for p in sets.values() if len(p[1]) == len(speeds))} with every speed seen so far), "
-          f"{sum(r[9] or 0 for r in rows) / 3600:.1f} run-hours")
+    conditions, screen = campaign()
+    full = sum(1 for p in sets.values() if len(p[1]) == len(conditions))
+    screened = sum(1 for p in sets.values() if len(p[1]) < len(conditions) and screened_out(p[1], conditions, screen))
+    print(f"{len(rows)} runs finished in {len(sets)} parameter sets ({full} complete with every speed"
+          + (f", {screened} complete at {screen[0]:g} rpm alone, screened out" if screen else "")
+          + f"), {sum(r[9] or 0 for r in rows) / 3600:.1f} run-hours")
     print("| set | rolling, static | " + " | ".join(f"{s:g} rpm" for s in speeds) + " |")
     print("|---|---|" + "---|" * len(speeds))
     # sets handed out whose runs have not finished (the store's `sets` table, 2026-12-22 on)

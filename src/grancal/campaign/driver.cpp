@@ -14,6 +14,7 @@ CampaignDriver::CampaignDriver(const CampaignSpec& spec, Store& store, std::file
     : spec_(spec), store_(store), out_(std::move(out)), source_(make_point_source(spec)) {
   restore_from_store(retry_failed);
   progress_.total = source_->planned() * static_cast<int>(spec_.conditions.size()) - not_run_;
+  progress_.search = spec_.design.kind == DesignKind::surrogate || spec_.design.kind == DesignKind::sequential;
   if (spec_.experiment.reuse_beds)
     log::info("settled beds are reused: one fill per parameter set, shared by its {} speeds (the fill does not depend on "
               "the drum speed)", spec_.conditions.size());

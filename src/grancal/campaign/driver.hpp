@@ -24,6 +24,7 @@ struct Progress {
   int failed = 0;
   int running = 0;    // jobs in flight (fills included)
   int skipped = 0;    // found finished in the store on --resume
+  bool search = false;  // a surrogate or sequential design: total is its budget, it may stop earlier
 };
 
 class CampaignDriver {

@@ -51,8 +51,10 @@ void ProgressReporter::report(const Progress& p, int runs_left, bool force) {
   last_ = now;
   const std::optional<double> left = eta_s(runs_left);
   const std::string eta = left ? duration_text(*left) : "unknown";
-  log::info("progress: {}/{} runs done, {} running, {} failed{}; ETA {}", p.done, p.total, p.running, p.failed,
-            p.skipped > 0 ? fmt::format(" ({} from earlier sessions)", p.skipped) : "", eta);
+  // a search's total is its budget: the ETA is then the longest it can take
+  log::info("progress: {}/{}{} runs done, {} running, {} failed{}; ETA {}{}{}", p.done, p.search ? "at most " : "", p.total,
+            p.running, p.failed, p.skipped > 0 ? fmt::format(" ({} from earlier sessions)", p.skipped) : "",
+            p.search && left ? "at most " : "", eta, p.search && left ? " (the budget spent; the design may stop earlier)" : "");
 }
 
 namespace {
