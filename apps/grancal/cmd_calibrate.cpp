@@ -125,14 +125,21 @@ void add_calibrate_command(CLI::App& app) {
                   "this point, from --out DIR's calibration.json (0 at the most probable point, near 1 far outside); runs nothing");
   sub->add_flag("--answer-so-far", opts->answer_so_far,
                 "Print the answer of the runs --out DIR's store holds now (also while the campaign runs elsewhere); "
-                "runs nothing, writes nothing");
+                "runs nothing, writes nothing; with --credibility: the credibility of a point in that answer");
   sub->add_flag("--json", *json,
                 "With --credibility: print {\"credibility\": x}; with --answer-so-far: print the calibration.json document");
   sub->callback([opts, quiet, dry, credibility, json] {
     if (*quiet) log::set_level(log::Level::warn);
     if (!credibility->empty()) {
       if (opts->out.empty()) throw CLI::ValidationError("--credibility", "needs --out DIR (the campaign's output folder)");
-      const double c = campaign::credibility_of(opts->out, *credibility);
+      if (opts->answer_so_far && opts->campaign.empty())
+        throw CLI::ValidationError("--answer-so-far", "needs the campaign file (grancal calibrate CAMPAIGN --out DIR ...)");
+      // with --answer-so-far: of the posterior of the runs in DIR's store now, else of DIR/calibration.json
+      const double c = opts->answer_so_far
+                           ? campaign::credibility_in(campaign::answer_so_far_document(*opts),
+                                                      fmt::format("the answer so far of '{}'", (opts->out / "campaign.sqlite").string()),
+                                                      *credibility)
+                           : campaign::credibility_of(opts->out, *credibility);
       if (*json) std::printf("{\"credibility\": %.6g}\n", c);
       else std::printf("credibility %.4g: the point lies on the boundary of the %.1f %% credible region\n", c, 100.0 * c);
       return;

@@ -81,6 +81,11 @@ a, b = (json.load(open(f)) for f in sys.argv[1:3])
 keys = ("posterior", "identifiability", "per_condition_best")
 sys.exit(0 if all(a["analysis"][k] == b["analysis"][k] for k in keys) and a["so_far"]["runs_ok"] == b["campaign"]["runs"] else 1)
 PY
+# and its --credibility of a point is the one read from calibration.json
+c1=$("$grancal" calibrate --out "$out" --credibility rolling=0.5,static=0.6 --json)
+c2=$("$grancal" calibrate "$campaign" --out "$out" --answer-so-far --credibility rolling=0.5,static=0.6 --json) \
+  || fail "--answer-so-far --credibility failed"
+[ "$c1" = "$c2" ] || fail "--answer-so-far --credibility $c2, from calibration.json $c1"
 sed -e 's|^seed = 3|seed = 4|' "$campaign" >"$work/other.toml"
 "$grancal" calibrate "$work/other.toml" --out "$out" --answer-so-far >"$work/log" 2>&1
 [ $? = 2 ] && grep -q "belongs to another campaign definition" "$work/log" || { cat "$work/log"; fail "--answer-so-far of another campaign definition: no refusal"; }

@@ -120,10 +120,9 @@ int coordinate(const CalibrateOptions& o, const MpiSession& mpi) {
   return finish(*setup, driver, o);
 }
 
-// `--answer-so-far`: the answer of the runs the store holds now, read-only, so that it may be
-// asked while the campaign runs in another process (SQLite readers do not block its writer);
-// writes nothing. A set still in flight enters with the speeds it has finished.
-int answer_so_far(const CalibrateOptions& o) {
+}  // namespace
+
+nlohmann::json answer_so_far_document(const CalibrateOptions& o) {
   const CampaignSpec spec = load_campaign(o.campaign);
   const std::filesystem::path db = default_out(o) / "campaign.sqlite";
   const Store store = Store::open_read_only(db);
@@ -144,18 +143,28 @@ int answer_so_far(const CalibrateOptions& o) {
     if (!with_runs.contains(s.point)) waiting.push_back(s.point);
   nlohmann::json doc = answer_document(spec, runs);
   doc["so_far"] = {{"store", db.string()}, {"runs_ok", ok}, {"sets", with_runs.size()}, {"sets_without_runs", waiting}};
+  return doc;
+}
+
+namespace {
+
+// `--answer-so-far` on the console: the answer table as at a campaign's end, or the document.
+int answer_so_far(const CalibrateOptions& o) {
+  const nlohmann::json doc = answer_so_far_document(o);
   if (o.json) {
     std::printf("%s\n", doc.dump(2).c_str());
     return 0;
   }
+  const nlohmann::json& so_far = doc["so_far"];
+  const std::vector<int> waiting = so_far["sets_without_runs"].get<std::vector<int>>();
   std::printf("%s", fmt::format("Answer so far from {} ({} successful runs in {} parameter sets{}; a set in flight enters "
                                 "with the speeds it has finished; nothing written)\n\n",
-                                db.string(), ok, with_runs.size(),
+                                so_far["store"].get<std::string>(), so_far["runs_ok"].get<int>(), so_far["sets"].get<int>(),
                                 waiting.empty() ? std::string()
                                                 : fmt::format("; set(s) {} handed out with no run finished yet",
                                                               fmt::join(waiting, ", ")))
                         .c_str());
-  std::fputs(answer_table(spec, doc["analysis"]).c_str(), stdout);
+  std::fputs(answer_table(load_campaign(o.campaign), doc["analysis"]).c_str(), stdout);
   return 0;
 }
 

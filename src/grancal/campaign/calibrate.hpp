@@ -4,6 +4,7 @@
 // answer (calibration.json, runs.csv) and prints its table.
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 
 #include "grancal/campaign/campaign_spec.hpp"
 #include "grancal/campaign/driver.hpp"
@@ -33,5 +34,12 @@ struct CalibrateOptions {
 // Throws grancal::Error / InputError on bad input, before any run and leaving an existing
 // database untouched.
 int calibrate(const CalibrateOptions& options);
+
+// `--answer-so-far`: the calibration.json document of the runs DIR's store holds now, plus a
+// "so_far" object (store, runs_ok, sets, sets_without_runs). It opens the store read-only, so
+// it may be asked while the campaign runs in another process (SQLite readers do not block its
+// writer), and it writes nothing; a set in flight enters with the speeds it has finished.
+// Throws grancal::Error if the store is missing or belongs to another campaign definition.
+nlohmann::json answer_so_far_document(const CalibrateOptions& options);
 
 }  // namespace grancal::campaign

@@ -166,9 +166,13 @@ double credibility_of(const std::filesystem::path& out, const std::string& point
   } catch (const json::exception& e) {
     throw Error("--credibility: '" + file.string() + "' is not valid JSON: " + e.what());
   }
+  return credibility_in(doc, fmt::format("'{}'", file.string()), point);
+}
+
+double credibility_in(const json& doc, const std::string& source, const std::string& point) {
   const json* grid = nullptr;
   if (doc.contains("analysis") && doc["analysis"].contains("posterior")) grid = &doc["analysis"]["posterior"]["grid"];
-  if (grid == nullptr) throw Error("--credibility: '" + file.string() + "' holds no posterior (made by an older grancal?)");
+  if (grid == nullptr) throw Error("--credibility: " + source + " holds no posterior (made by an older grancal?)");
   const std::vector<std::string> names = (*grid)["parameters"].get<std::vector<std::string>>();
   std::map<std::string, double> given;
   std::size_t start = 0;

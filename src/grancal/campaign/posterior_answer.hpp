@@ -26,5 +26,8 @@ std::string posterior_table(const CampaignSpec& spec, const nlohmann::json& answ
 // DIR/calibration.json. Throws grancal::Error for a missing file or posterior, an unknown,
 // missing or repeated name, a value that is not a number, or a point outside the bounds.
 double credibility_of(const std::filesystem::path& out, const std::string& point);
+// The same from a calibration.json document in memory (source names it in messages), e.g. the
+// one `--answer-so-far` computes from a store.
+double credibility_in(const nlohmann::json& doc, const std::string& source, const std::string& point);
 
 }  // namespace grancal::campaign
