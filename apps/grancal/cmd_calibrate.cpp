@@ -12,6 +12,8 @@
 #include "grancal/campaign/campaign_spec.hpp"
 #include "grancal/campaign/point_source.hpp"
 #include "grancal/campaign/posterior_answer.hpp"
+#include "grancal/campaign/report.hpp"
+#include "grancal/campaign/store.hpp"
 #include "grancal/core/log.hpp"
 #include "grancal/drum/dry_run.hpp"
 #include "grancal/spec/case.hpp"
@@ -20,19 +22,56 @@
 namespace grancal::cli {
 namespace {
 
+// The answer of the runs finished so far, for the progress page: recomputed when runs have
+// finished since. It runs on the coordinator between its runs' records, so it waits at least
+// ten times its own last duration (0.2-0.5 s for a few dozen runs): a campaign of runs that
+// take minutes gets it after every run, one of stand-in runs that take milliseconds loses at
+// most a tenth of its time to it. None while it cannot be computed (no successful run yet).
+struct AnswerSoFar {
+  std::optional<nlohmann::json> analysis;
+  int runs = -1;  // the successful runs it was computed from
+  std::chrono::steady_clock::time_point at;
+  std::chrono::steady_clock::duration took{};
+};
+
+void update_answer_so_far(AnswerSoFar& a, const campaign::CampaignSpec& spec, const std::filesystem::path& out, int done) {
+  const auto start = std::chrono::steady_clock::now();
+  if (done == a.runs || start - a.at < 10 * a.took) return;
+  try {
+    a.analysis = campaign::analyse_campaign(spec, campaign::Store::open_read_only(out / "campaign.sqlite").runs());
+    a.runs = done;
+  } catch (const std::exception&) {
+    a.analysis.reset();
+    a.runs = -1;
+  }
+  a.at = std::chrono::steady_clock::now();
+  a.took = a.at - start;
+}
+
 // Rewrites OUT/report.html as runs finish (at most once a second, and always at the end), so
-// that the page doubles as a progress page. A page that cannot be written is a warning only.
+// that the page doubles as a progress page, with the answer of the runs so far. A page that
+// cannot be written is a warning only.
 auto progress_page() {
   auto last = std::make_shared<std::chrono::steady_clock::time_point>();
-  return [last](const campaign::CampaignSpec& spec, const std::filesystem::path& out, const campaign::Progress& p, bool complete) {
+  auto so_far = std::make_shared<AnswerSoFar>();
+  return [last, so_far](const campaign::CampaignSpec& spec, const std::filesystem::path& out, const campaign::Progress& p,
+                        bool complete) {
     const auto now = std::chrono::steady_clock::now();
     if (!complete && now - *last < std::chrono::seconds(1)) return;
     *last = now;
     report::CampaignContext ctx;
     for (const campaign::Condition& c : spec.conditions) ctx.measured.push_back({c.rpm, c.angle_deg, c.uncertainty_deg.value_or(0.0)});
     ctx.total = p.total;
+    ctx.search = p.search;
     ctx.running = p.running;
     ctx.complete = complete;
+    if (!complete && p.done > 0) {
+      update_answer_so_far(*so_far, spec, out, p.done);
+      if (so_far->runs >= 0) {
+        ctx.answer_so_far = so_far->analysis;
+        ctx.answer_so_far_runs = so_far->runs;
+      }
+    }
     try {
       const auto page = report::write_campaign_page(out, ctx);
       if (complete) log::info("report: {}", page.string());

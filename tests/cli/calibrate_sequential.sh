@@ -45,6 +45,8 @@ grep -q "Answer so far from .* ($ok_runs successful runs in" "$work/sofar.log" |
 grep -q "Posterior over the parameters (prior uniform over the bounds; $before runs)" "$work/sofar.log" \
   || { cat "$work/sofar.log"; fail "--answer-so-far: no posterior of the $before stored runs"; }
 [ ! -e "$out/calibration.json" ] && [ ! -e "$out/runs.csv" ] || fail "--answer-so-far wrote into the campaign's folder"
+# the progress page the killed campaign left shows the answer of its runs so far
+grep -q "runs finished so far, not yet the campaign" "$out/report.html" || fail "the progress page shows no answer of the runs so far"
 "$grancal" calibrate "$campaign" --out "$out" --resume --jobs 2 >"$work/second.log" 2>&1 || { cat "$work/second.log"; fail "resume failed"; }
 grep -q "resume: $before runs finished earlier are kept" "$work/second.log" || { cat "$work/second.log"; fail "resume did not keep the runs"; }
 kept=$(sqlite3 "$db" "SELECT run, finished_at, angle_mean FROM runs ORDER BY run" | grep -Fxf "$work/kept.txt" | wc -l)

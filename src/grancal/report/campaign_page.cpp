@@ -75,6 +75,7 @@ CampaignFolder read_campaign_folder(const fs::path& dir, const std::optional<Cam
     f.problems.push_back(e.what());
   }
   if (f.calibration && f.calibration->contains("analysis")) f.analysis = (*f.calibration)["analysis"];
+  if (ctx && !ctx->complete && ctx->answer_so_far) f.analysis = *ctx->answer_so_far;  // fresher than an earlier session's file
   f.measured = ctx && !ctx->measured.empty() ? ctx->measured : measured_from(f.analysis);
   std::set<int> recorded;
   for (const RunRecord& r : f.runs) {
@@ -147,11 +148,17 @@ void set_status(Page& page, const CampaignFolder& f, const std::optional<Campaig
   const int done = count_status(f, "ok"), failed = count_status(f, "failed");
   const std::string failed_text = failed > 0 ? fmt::format("; {} failed (see the runs table)", failed) : "";
   if (ctx && !ctx->complete) {
-    page.set_status("warn", fmt::format("In progress: {} of {} runs finished, {} running{}. This page reloads itself every {} s "
+    const std::string so_far =
+        ctx->answer_so_far ? fmt::format(" The posterior, region, maps and best fits below are the answer of the {} runs "
+                                         "finished so far, not yet the campaign's: it writes its answer at its end.",
+                                         ctx->answer_so_far_runs)
+                           : std::string();
+    page.set_status("warn", fmt::format("In progress: {} of {}{} runs finished, {} running{}.{} This page reloads itself every {} s "
                                         "(last written {}; if that is long ago, the campaign was stopped: grancal report "
                                         "rewrites the page).",
-                                        done + failed, ctx->total >= 0 ? std::to_string(ctx->total) : "?", ctx->running,
-                                        failed_text, ctx->refresh_s, utc_now_text()));
+                                        done + failed, ctx->search ? "at most " : "",
+                                        ctx->total >= 0 ? std::to_string(ctx->total) : "?", ctx->running, failed_text, so_far,
+                                        ctx->refresh_s, utc_now_text()));
   } else if (done == 0) {
     page.set_status("bad", fmt::format("No run of this campaign has finished successfully ({} failed, {} unfinished): "
                                        "nothing to calibrate yet.", failed, f.unfinished));

@@ -19,9 +19,14 @@ namespace grancal::report {
 struct CampaignContext {
   std::vector<Measured> measured;  // the campaign's conditions
   int total = -1;                  // runs planned (-1: unknown)
+  bool search = false;             // a surrogate or sequential design: total is its budget
   int running = 0;
   bool complete = false;           // the last rewrite: no reload
   int refresh_s = 10;              // reload interval while not complete
+  // While not complete: the analysis of the runs finished so far (campaign::analyse_campaign),
+  // shown in place of calibration.json's, which a campaign writes at its end.
+  std::optional<nlohmann::json> answer_so_far;
+  int answer_so_far_runs = 0;      // the successful runs it was computed from
 };
 
 std::string campaign_page_html(const std::filesystem::path& dir, const std::optional<CampaignContext>& context = std::nullopt);

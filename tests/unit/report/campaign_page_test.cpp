@@ -64,6 +64,32 @@ TEST(CampaignPage, InProgressThePageReloadsAndShowsTheMeasurements) {
   EXPECT_EQ(campaign_page_html(d.path(), ctx).find("http-equiv=\"refresh\""), std::string::npos);
 }
 
+// While the campaign runs, the answer of the runs so far (computed by the coordinator) takes
+// the place of calibration.json's, and the status line says whose answer it is; a search's
+// total is said as its budget. The last rewrite (complete) shows the written answer.
+TEST(CampaignPage, InProgressItShowsTheAnswerOfTheRunsSoFar) {
+  test::ScratchDir d("so-far");
+  make_store(d, {record(1, 10, {0.1, 0.5}, "ok", 35.0), record(2, 30, {0.1, 0.5}, "ok", 36.5)});
+  d.write("calibration.json", R"j({"analysis": {"identifiability": {"summary": "rolling pinned to 0.7-0.8 (95 %)",
+    "lines": ["rolling pinned to 0.7-0.8 (95 %)"]}}})j");  // an earlier session's, stale
+  CampaignContext ctx;
+  ctx.total = 32;
+  ctx.search = true;
+  ctx.running = 2;
+  ctx.answer_so_far = nlohmann::json::parse(R"j({"identifiability": {"summary": "rolling pinned to 0.2-0.4 (95 %)",
+    "lines": ["rolling pinned to 0.2-0.4 (95 %)"]}})j");
+  ctx.answer_so_far_runs = 2;
+  const std::string h = campaign_page_html(d.path(), ctx);
+  EXPECT_NE(h.find("In progress: 2 of at most 32 runs finished, 2 running."), std::string::npos);
+  EXPECT_NE(h.find("the answer of the 2 runs finished so far"), std::string::npos);
+  EXPECT_NE(h.find("rolling pinned to 0.2-0.4 (95 %)"), std::string::npos);
+  EXPECT_EQ(h.find("rolling pinned to 0.7-0.8 (95 %)"), std::string::npos);
+  ctx.complete = true;  // the answer written at the end is the one shown
+  const std::string end = campaign_page_html(d.path(), ctx);
+  EXPECT_NE(end.find("rolling pinned to 0.7-0.8 (95 %)"), std::string::npos);
+  EXPECT_EQ(end.find("finished so far"), std::string::npos);
+}
+
 // calibration.json's identifiability gives each parameter's verdict twice: joined in
 // "summary" and one by one in "lines" (with the trade-offs); the page says each once.
 TEST(CampaignPage, TheIdentifiabilityStatementSaysEachVerdictOnce) {
