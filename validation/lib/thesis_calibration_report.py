@@ -9,6 +9,9 @@
   thesis_calibration_report.py section DIR COMMIT MACHINE COMMAND
       prints docs/VALIDATION.md's section from the finished campaign (DIR/calibration.json,
       DIR/credibility-*.json, DIR/wall_s, DIR/console.log).
+  thesis_calibration_report.py plot CALIBRATION_JSON DB PNG TITLE
+      draws the posterior of a calibration.json document (or `--answer-so-far --json`'s) over
+      the friction plane with the runs of DB and the thesis's best fits (gnuplot).
 """
 import json
 import math
@@ -188,6 +191,9 @@ def section(d, commit, machine, command):
         out.append(f"- {p}: 68 % {number(m['interval_68'][0])}-{number(m['interval_68'][1])}, "
                    f"95 % {number(m['interval_95'][0])}-{number(m['interval_95'][1])}")
     words = analysis.get("identifiability", {})
+    png = Path(__file__).resolve().parents[2] / "docs" / "validation" / "thesis-calibration.png"
+    plot(d / "calibration.json", d / "campaign.sqlite", png, f"The thesis calibration: posterior of {len(rows)} runs in {sets} sets")
+    out += ["", "![the posterior over the friction plane, with the runs and the thesis's best fits](validation/thesis-calibration.png)"]
     out += ["", "**The answer in words** (calibration.json, `identifiability`):", ""]
     out += [f"- {line}" for line in words.get("lines", [])]  # the further measurements included
     out += ["", "**The thesis's best fits asked** (`grancal calibrate --credibility`; inside the 95 % region below 0.95):", ""]
@@ -206,13 +212,98 @@ def section(d, commit, machine, command):
     print("\n".join(out))
 
 
+def plot(cal_json, db, png, title):
+    """The posterior over the friction plane (gnuplot): its density (normalised to its peak),
+    the 68 and 95 % credible regions' boundaries, the most probable point, the runs (a set
+    run at every speed, one screened out at one speed, one handed out with no run finished yet)
+    and the thesis's two best fits."""
+    import subprocess
+    import tempfile
+    doc = read_json(cal_json)
+    post = doc.get("analysis", doc).get("posterior")
+    if not post:
+        fail(f"{cal_json} has no posterior")
+    g = post["grid"]
+    if g.get("parameters") != ["rolling", "static"] or g.get("order") != "first parameter slowest":
+        fail(f"{cal_json}: expected a grid over rolling, static (first parameter slowest)")
+    xs, ys = g["axes"]["rolling"], g["axes"]["static"]
+    peak = max(g["log_density"])
+    conditions, screen = campaign()
+    sets = {}
+    for run, point, rpm, params, st, mean, se, regime, sim, wall, msg in store_runs(db):
+        sets.setdefault(point, (json.loads(params), []))[1].append((rpm, st, mean))
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    handed = con.execute("SELECT point, parameters FROM sets").fetchall() \
+        if con.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'sets'").fetchone() else []
+    con.close()
+    with tempfile.TemporaryDirectory() as t:
+        t = Path(t)
+        with open(t / "grid.dat", "w") as f:
+            for i, x in enumerate(xs):
+                for j, y in enumerate(ys):
+                    k = i * len(ys) + j
+                    f.write(f"{x} {y} {math.exp(g['log_density'][k] - peak):.6g} {g['credibility'][k]:.6g}\n")
+                f.write("\n")
+        groups = {"full": [], "screened": [], "waiting": []}
+        for point, (params, rs) in sets.items():
+            kind = "full" if len(rs) == len(conditions) else ("screened" if screened_out(rs, conditions, screen) else "waiting")
+            groups[kind].append((params["rolling"], params["static"], point))
+        for point, params in handed:
+            if point not in sets:
+                p = json.loads(params)
+                groups["waiting"].append((p["rolling"], p["static"], point))
+        for kind, pts in groups.items():
+            (t / f"{kind}.dat").write_text("".join(f"{a} {b} {n}\n" for a, b, n in pts) or "nan nan 0\n")
+        mp = post["map"]["params"]
+        (t / "map.dat").write_text(f"{mp['rolling']} {mp['static']}\n")
+        (t / "thesis.dat").write_text("1.0 0.5\n1.0 0.75\n")
+        gp = f"""
+set terminal pngcairo size 900,760 font ",11"
+set output "{png}"
+unset surface
+set contour base
+set table "{t / 'c68.dat'}"
+set cntrparam levels discrete 0.68
+splot "{t / 'grid.dat'}" using 1:2:4 with lines
+unset table
+set table "{t / 'c95.dat'}"
+set cntrparam levels discrete 0.95
+splot "{t / 'grid.dat'}" using 1:2:4 with lines
+unset table
+reset
+set terminal pngcairo size 900,760 font ",11"
+set output "{png}"
+set title "{title}"
+set xlabel "rolling friction (particles)"
+set ylabel "sliding friction (particles and walls)"
+set xrange [0:1]; set yrange [0:1]; set size square
+set cblabel "posterior density / its peak"
+set palette defined (0 "white", 0.25 "#c6dbef", 0.6 "#4292c6", 1 "#08306b")
+set key outside bottom center horizontal maxrows 3
+plot "{t / 'grid.dat'}" using 1:2:3 with image notitle, \
+     "{t / 'c68.dat'}" using 1:2 with lines lw 2.5 lc rgb "#d94801" title "68 % credible region", \
+     "{t / 'c95.dat'}" using 1:2 with lines lw 1.5 dt 2 lc rgb "#d94801" title "95 % credible region", \
+     "{t / 'full.dat'}" using 1:2 with points pt 7 ps 1.4 lc rgb "black" title "set run at every speed", \
+     "{t / 'full.dat'}" using 1:2:3 with labels offset 1.2,0.6 notitle, \
+     "{t / 'screened.dat'}" using 1:2 with points pt 4 ps 1.4 lc rgb "black" title "set screened out at {screen[0] if screen else 30:g} rpm", \
+     "{t / 'screened.dat'}" using 1:2:3 with labels offset 1.2,0.6 notitle, \
+     "{t / 'waiting.dat'}" using 1:2 with points pt 8 ps 1.4 lc rgb "#555555" title "set in flight", \
+     "{t / 'waiting.dat'}" using 1:2:3 with labels offset 1.2,0.6 notitle, \
+     "{t / 'map.dat'}" using 1:2 with points pt 2 ps 2 lw 2 lc rgb "#d94801" title "most probable point", \
+     "{t / 'thesis.dat'}" using 1:2 with points pt 3 ps 2 lw 2 lc rgb "#a50f15" title "thesis's best fits (Table 7)"
+"""
+        subprocess.run(["gnuplot"], input=gp, text=True, check=True)
+
+
 def main(argv):
     if len(argv) == 3 and argv[1] == "status":
         status(argv[2])
     elif len(argv) == 6 and argv[1] == "section":
         section(*argv[2:])
+    elif len(argv) == 6 and argv[1] == "plot":
+        plot(*argv[2:])
     else:
-        fail("usage: status DIR | section DIR COMMIT MACHINE COMMAND")
+        fail("usage: status DIR | section DIR COMMIT MACHINE COMMAND | plot CALIBRATION_JSON DB PNG TITLE")
 
 
 if __name__ == "__main__":
