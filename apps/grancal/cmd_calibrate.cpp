@@ -174,11 +174,14 @@ void add_calibrate_command(CLI::App& app) {
       if (opts->answer_so_far && opts->campaign.empty())
         throw CLI::ValidationError("--answer-so-far", "needs the campaign file (grancal calibrate CAMPAIGN --out DIR ...)");
       // with --answer-so-far: of the posterior of the runs in DIR's store now, else of DIR/calibration.json
-      const double c = opts->answer_so_far
-                           ? campaign::credibility_in(campaign::answer_so_far_document(*opts),
-                                                      fmt::format("the answer so far of '{}'", (opts->out / "campaign.sqlite").string()),
-                                                      *credibility)
-                           : campaign::credibility_of(opts->out, *credibility);
+      double c = 0;
+      if (opts->answer_so_far) {
+        const nlohmann::json doc = campaign::answer_so_far_document(campaign::load_campaign(opts->campaign), opts->out);
+        c = campaign::credibility_in(doc, fmt::format("the answer so far of '{}'", (opts->out / "campaign.sqlite").string()),
+                                     *credibility);
+      } else {
+        c = campaign::credibility_of(opts->out, *credibility);
+      }
       if (*json) std::printf("{\"credibility\": %.6g}\n", c);
       else std::printf("credibility %.4g: the point lies on the boundary of the %.1f %% credible region\n", c, 100.0 * c);
       return;

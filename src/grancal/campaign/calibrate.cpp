@@ -122,9 +122,8 @@ int coordinate(const CalibrateOptions& o, const MpiSession& mpi) {
 
 }  // namespace
 
-nlohmann::json answer_so_far_document(const CalibrateOptions& o) {
-  const CampaignSpec spec = load_campaign(o.campaign);
-  const std::filesystem::path db = default_out(o) / "campaign.sqlite";
+nlohmann::json answer_so_far_document(const CampaignSpec& spec, const std::filesystem::path& out) {
+  const std::filesystem::path db = out / "campaign.sqlite";
   const Store store = Store::open_read_only(db);
   const std::string stored = store.definition_hash(), expected = definition_hash(spec);
   if (stored != expected)
@@ -150,7 +149,8 @@ namespace {
 
 // `--answer-so-far` on the console: the answer table as at a campaign's end, or the document.
 int answer_so_far(const CalibrateOptions& o) {
-  const nlohmann::json doc = answer_so_far_document(o);
+  const CampaignSpec spec = load_campaign(o.campaign);
+  const nlohmann::json doc = answer_so_far_document(spec, default_out(o));
   if (o.json) {
     std::printf("%s\n", doc.dump(2).c_str());
     return 0;
@@ -164,7 +164,7 @@ int answer_so_far(const CalibrateOptions& o) {
                                                 : fmt::format("; set(s) {} handed out with no run finished yet",
                                                               fmt::join(waiting, ", ")))
                         .c_str());
-  std::fputs(answer_table(load_campaign(o.campaign), doc["analysis"]).c_str(), stdout);
+  std::fputs(answer_table(spec, doc["analysis"]).c_str(), stdout);
   return 0;
 }
 

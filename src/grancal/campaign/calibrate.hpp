@@ -35,11 +35,11 @@ struct CalibrateOptions {
 // database untouched.
 int calibrate(const CalibrateOptions& options);
 
-// `--answer-so-far`: the calibration.json document of the runs DIR's store holds now, plus a
+// `--answer-so-far`: the calibration.json document of the runs OUT's store holds now, plus a
 // "so_far" object (store, runs_ok, sets, sets_without_runs). It opens the store read-only, so
 // it may be asked while the campaign runs in another process (SQLite readers do not block its
 // writer), and it writes nothing; a set in flight enters with the speeds it has finished.
 // Throws grancal::Error if the store is missing or belongs to another campaign definition.
-nlohmann::json answer_so_far_document(const CalibrateOptions& options);
+nlohmann::json answer_so_far_document(const CampaignSpec& spec, const std::filesystem::path& out);
 
 }  // namespace grancal::campaign
