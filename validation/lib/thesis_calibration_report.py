@@ -57,6 +57,18 @@ def store_runs(db):
     return rows
 
 
+def handed_sets(db):
+    """[(set, parameters JSON)] of every set handed out (the store's `sets` table, 2026-12-22 on;
+    none in an older store)."""
+    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
+    try:
+        if not con.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'sets'").fetchone():
+            return []
+        return con.execute("SELECT point, parameters FROM sets").fetchall()
+    finally:
+        con.close()
+
+
 def campaign():
     """The campaign's conditions [(rpm, measured angle)] and its screening (rpm, deg) or None."""
     c = tomllib.loads(CAMPAIGN.read_text())
@@ -114,12 +126,9 @@ def status(d):
           + f"), {sum(r[9] or 0 for r in rows) / 3600:.1f} run-hours")
     print("| set | rolling, static | " + " | ".join(f"{s:g} rpm" for s in speeds) + " |")
     print("|---|---|" + "---|" * len(speeds))
-    # sets handed out whose runs have not finished (the store's `sets` table, 2026-12-22 on)
-    db = sqlite3.connect(f"file:{Path(d) / 'campaign.sqlite'}?mode=ro", uri=True)
-    if db.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'sets'").fetchone():
-        for point, params in db.execute("SELECT point, parameters FROM sets"):
-            sets.setdefault(point, (json.loads(params), []))
-    db.close()
+    # sets handed out whose runs have not finished
+    for point, params in handed_sets(Path(d) / "campaign.sqlite"):
+        sets.setdefault(point, (json.loads(params), []))
     for point, (params, runs) in sorted(sets.items()):
         by_rpm = {r[0]: r for r in runs}
         cells = []
@@ -232,10 +241,7 @@ def plot(cal_json, db, png, title):
     sets = {}
     for run, point, rpm, params, st, mean, se, regime, sim, wall, msg in store_runs(db):
         sets.setdefault(point, (json.loads(params), []))[1].append((rpm, st, mean))
-    con = sqlite3.connect(f"file:{db}?mode=ro", uri=True)
-    handed = con.execute("SELECT point, parameters FROM sets").fetchall() \
-        if con.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = 'sets'").fetchone() else []
-    con.close()
+    handed = handed_sets(db)
     with tempfile.TemporaryDirectory() as t:
         t = Path(t)
         with open(t / "grid.dat", "w") as f:
@@ -258,8 +264,6 @@ def plot(cal_json, db, png, title):
         (t / "map.dat").write_text(f"{mp['rolling']} {mp['static']}\n")
         (t / "thesis.dat").write_text("1.0 0.5\n1.0 0.75\n")
         gp = f"""
-set terminal pngcairo size 900,760 font ",11"
-set output "{png}"
 unset surface
 set contour base
 set table "{t / 'c68.dat'}"
