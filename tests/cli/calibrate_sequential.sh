@@ -173,6 +173,13 @@ grep -q "condition 10 rpm: the measured angle 49 deg lies outside the .* deg the
 grep -q "note: condition 10 rpm: .*screened out past the measured angle at 30 rpm, did not run this speed and may reach it" "$work/reach.log" \
   || { cat "$work/reach.log"; fail "the answer's note does not name the screened-out sets"; }
 echo "reach: $(grep -o "but set(s) [0-9, ]*, screened out" "$work/reach.log")"
+# on --resume of a store past its start design, the same check runs once over every stored set
+# (not the start design's alone again), and says so
+"$grancal" calibrate "$work/reach.toml" --out "$work/reach" --resume --jobs 2 >"$work/reach-resume.log" 2>&1 \
+  || { cat "$work/reach-resume.log"; fail "the reach campaign's resume failed"; }
+grep -q "condition 10 rpm: the measured angle 49 deg lies outside the .* deg the 7 sets finished so far reached at this speed; but set(s) [0-9, ]*7, screened out at 30 rpm" "$work/reach-resume.log" \
+  || { cat "$work/reach-resume.log"; fail "the resume's note does not check the stored sets past the start design"; }
+! grep -q "the start design reached" "$work/reach-resume.log" || { cat "$work/reach-resume.log"; fail "the resume repeats the start design's note"; }
 
 # 2. the truth inside the 95 % region; a far point outside
 c=$("$grancal" calibrate --out "$out" --credibility rolling=0.5,static=0.6 --json) || fail "--credibility failed"

@@ -61,6 +61,7 @@ void CampaignDriver::restore_from_store(bool retry_failed) {
     if (!complete) resumed_sets_.push_back(point);
     sets_.emplace(point, std::move(s));
   }
+  source_->restored();
   if (!resumed_sets_.empty())
     log::info("resume: set(s) {} were in flight; what they lack runs first", fmt::join(resumed_sets_, ", "));
 }

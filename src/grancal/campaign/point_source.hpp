@@ -34,6 +34,8 @@ class PointSource {
   // Returns false for a set the source does not take (outside a sequential design's bounds):
   // it is then neither completed nor used.
   virtual bool restore(const ParameterSet& set, const std::vector<RunRecord>& records, bool complete) = 0;
+  // On --resume, after the last restore(): every stored set has been handed over.
+  virtual void restored() {}
   // Whether the source wants incomplete stored sets completed (a search does).
   virtual bool replays_incomplete() const = 0;
   // How many runs the executor runs at once (a sequential design sizes its batches by it).

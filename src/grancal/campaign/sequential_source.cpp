@@ -7,6 +7,7 @@
 // with a warning.
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <fmt/ranges.h>
 
 #include "grancal/calibration/sequential.hpp"
@@ -38,9 +39,18 @@ class SequentialSource final : public PointSource {
       log::warn("sequential design: stored set {} lies outside the campaign's bounds and is not used", set.point);
       return false;
     }
+    restoring_ = true;
     if (complete) report(set, records);
     else design_.resume_in_flight(set.values);  // the driver finishes it; report() then
+    restoring_ = false;
     return true;
+  }
+  // A resumed store past its start design is checked once, against all its finished sets,
+  // not against the start design's alone as when the start design finished.
+  void restored() override {
+    if (!unreached_pending_) return;
+    unreached_pending_ = false;
+    warn_unreached();
   }
   bool replays_incomplete() const override { return true; }
   void set_parallel(int runs_at_once) override {
@@ -82,7 +92,10 @@ class SequentialSource final : public PointSource {
     design_.report(set.values, values);
     const int after = design_.reported();
     const int start = spec_.design.initial_points;
-    if (before < start && after >= start) warn_unreached();
+    if (before < start && after >= start) {
+      if (restoring_) unreached_pending_ = true;
+      else warn_unreached();
+    }
     if (after == before)
       log::info("sequential design: set {} done; it enters the posterior once the sets handed out before it have finished",
                 set.point);
@@ -92,10 +105,13 @@ class SequentialSource final : public PointSource {
                 design_.last_overlap(), design_.last_surrogate_share());
     if (design_.done()) log::info("sequential design: {}", design_.stop_reason());
   }
-  // A measured angle beyond every angle the start design reached at that speed; where sets
-  // screened out past it at the screening speed did not run this speed (screened_out_past),
-  // they may well reach it, and that is said instead of a warning.
+  // A measured angle beyond every angle the start design (on --resume: the stored sets) reached
+  // at that speed; where sets screened out past it at the screening speed did not run this speed
+  // (screened_out_past), they may well reach it, and that is said instead of a warning.
   void warn_unreached() const {
+    const int sets = design_.reported();
+    const std::string reached =
+        sets > spec_.design.initial_points ? fmt::format("the {} sets finished so far reached", sets) : "the start design reached";
     for (const Condition& c : spec_.conditions) {
       double lo = INFINITY, hi = -INFINITY;
       for (const RunRecord& r : all_)
@@ -104,13 +120,14 @@ class SequentialSource final : public PointSource {
       const bool above = c.angle_deg > hi;
       const std::vector<int> missed = screened_out_past(spec_, all_, c.rpm, above);
       if (!missed.empty())
-        log::info("condition {} rpm: the measured angle {} deg lies outside the {:.1f}-{:.1f} deg the start design reached "
-                  "at this speed; but set(s) {}, screened out at {} rpm {} the measured angle there, did not run this speed",
-                  c.rpm, c.angle_deg, lo, hi, fmt::join(missed, ", "), *spec_.design.screen_rpm, above ? "above" : "below");
+        log::info("condition {} rpm: the measured angle {} deg lies outside the {:.1f}-{:.1f} deg {} at this speed; but "
+                  "set(s) {}, screened out at {} rpm {} the measured angle there, did not run this speed",
+                  c.rpm, c.angle_deg, lo, hi, reached, fmt::join(missed, ", "), *spec_.design.screen_rpm,
+                  above ? "above" : "below");
       else
-        log::warn("condition {} rpm: the measured angle {} deg lies outside the {:.1f}-{:.1f} deg the start design reached; "
-                  "the design looks at the edges of the box, and if no run reaches it the posterior piles up there",
-                  c.rpm, c.angle_deg, lo, hi);
+        log::warn("condition {} rpm: the measured angle {} deg lies outside the {:.1f}-{:.1f} deg {}; the design looks at "
+                  "the edges of the box, and if no run reaches it the posterior piles up there",
+                  c.rpm, c.angle_deg, lo, hi, reached);
     }
   }
 
@@ -118,6 +135,8 @@ class SequentialSource final : public PointSource {
   calibration::SequentialDesign design_;
   std::vector<RunRecord> all_;
   int next_point_ = 1;
+  bool restoring_ = false;          // inside restore()
+  bool unreached_pending_ = false;  // the start design finished inside restore(): restored() checks
 };
 
 }  // namespace
