@@ -259,7 +259,9 @@ def plot(cal_json, db, png, title):
                 p = json.loads(params)
                 groups["waiting"].append((p["rolling"], p["static"], point))
         for kind, pts in groups.items():
-            (t / f"{kind}.dat").write_text("".join(f"{a} {b} {n}\n" for a, b, n in pts) or "nan nan 0\n")
+            # an empty group: one point outside the plot (its key entry stays); gnuplot 5.4
+            # crashes (SIGSEGV) on labels read from a file whose only point is nan
+            (t / f"{kind}.dat").write_text("".join(f"{a} {b} {n}\n" for a, b, n in pts) or "-1 -1 0\n")
         mp = post["map"]["params"]
         (t / "map.dat").write_text(f"{mp['rolling']} {mp['static']}\n")
         (t / "thesis.dat").write_text("1.0 0.5\n1.0 0.75\n")

@@ -256,6 +256,12 @@ void SequentialDesign::enter(Set& set) {
   const bool sure = last_surrogate_share_ <= options_.max_surrogate_share;
   stable_ = last_overlap_ >= options_.stable_overlap && sure ? stable_ + 1 : 0;
   last_region_ = region;
+  // A set of the batch placed before convergence that moves the region again (or leaves it to
+  // the surrogate): the region had not stopped moving, and the design goes on.
+  if (converged_ && stable_ == 0) {
+    converged_ = false;
+    ++reopened_;
+  }
   if (!converged_ && stable_ >= options_.stable_sets && sequential_reported_ >= options_.min_sequential) {
     converged_ = true;
     converged_share_ = last_surrogate_share_;

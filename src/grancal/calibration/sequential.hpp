@@ -17,7 +17,9 @@
 // then; it waits until sets 1..max(initial, s - batch) have finished. Finished sets enter the
 // posterior in their numbers' order (a set that finishes early waits for the ones before it).
 // When the design converges at set t, sets t + 1..t + batch - 1 (placed from sets before t)
-// still run and are used, handed out before t finished or not.
+// still run and are used, handed out before t finished or not. Each must keep the region
+// (overlap and share as above); one that does not reopens the design: the region had not
+// stopped moving, and sets are placed again until it converges anew or the budget is spent.
 // So the sets placed, the stopping point and the answer depend only on the runs' results,
 // never on which run finished first: batch = 1 is the classic one set at a time, and batch = 2
 // keeps a second set running while the first one's last speed runs, at the price of placing
@@ -84,6 +86,7 @@ class SequentialDesign {
   void set_batch(int batch);
   double last_overlap() const { return last_overlap_; }
   double last_surrogate_share() const { return last_surrogate_share_; }
+  int reopened() const { return reopened_; }  // times a set run after convergence moved the region again
   // The posterior of the sets reported so far (fitted on demand); nullopt before any value.
   const Posterior* posterior();
 
@@ -114,6 +117,7 @@ class SequentialDesign {
   bool converged_ = false;
   double converged_share_ = 1;  // the surrogate share and the sets reported when it converged
   int converged_after_ = 0;
+  int reopened_ = 0;
   double last_overlap_ = 0, last_surrogate_share_ = 1;
   std::vector<bool> last_region_;
   RegimeSurrogate surrogate_;

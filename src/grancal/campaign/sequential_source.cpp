@@ -89,6 +89,7 @@ class SequentialSource final : public PointSource {
     if (values.empty()) log::warn("sequential design: set {} has no successful run", set.point);
     for (const RunRecord& r : records) all_.push_back(r);
     const int before = design_.reported();
+    const int reopened = design_.reopened();
     design_.report(set.values, values);
     const int after = design_.reported();
     const int start = spec_.design.initial_points;
@@ -103,6 +104,9 @@ class SequentialSource final : public PointSource {
       log::info("sequential design: set {} done ({} of at most {} in the posterior); 95 % region overlap with the previous "
                 "{:.2f}, surrogate share of its variance {:.2f}", set.point, after, spec_.design.budget,
                 design_.last_overlap(), design_.last_surrogate_share());
+    if (design_.reopened() > reopened)
+      log::info("sequential design: set {}, placed before the region had stopped moving, moved it again (overlap {:.2f}, "
+                "surrogate share {:.2f}): the design goes on", set.point, design_.last_overlap(), design_.last_surrogate_share());
     if (design_.done()) log::info("sequential design: {}", design_.stop_reason());
   }
   // A measured angle beyond every angle the start design (on --resume: the stored sets) reached

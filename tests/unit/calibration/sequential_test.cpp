@@ -314,5 +314,54 @@ TEST(SequentialDesign, BatchesPlaceTheSameSetsWhicheverSetFinishesFirst) {
   }
 }
 
+// With a batch of 2, the set placed before the design converged still runs. If its angles
+// move the region (here 8 deg above what its neighbours read), the region had not stopped
+// moving: the design reopens and places sets again, instead of stopping with an answer that
+// its last set has just moved (the thesis calibration's set 14, 2026-12-24: overlap 0.13).
+TEST(SequentialDesign, ASetRunAfterConvergenceThatMovesTheRegionReopensTheDesign) {
+  SequentialProblem problem;
+  problem.names = {"mu_r", "mu"};
+  problem.bounds = {{0.0, 1.0}, {0.0, 1.0}};
+  for (double rpm : speeds) problem.measurements.push_back({rpm, 0, slipping_drum_angle(0.5, 0.36, rpm), measured_u, 1.0});
+  SequentialOptions options;
+  options.seed = 4;
+  options.batch = 2;
+  options.grid = 21;
+  SequentialDesign design(problem, options);
+  std::vector<std::pair<std::vector<double>, std::vector<SimulatedValue>>> running;
+  int handed = 0, handed_at_reopen = 0;
+  bool contradicted = false;
+  while (!design.done()) {
+    while (auto x = design.next()) {
+      Random rng(1000 + handed);
+      std::vector<SimulatedValue> values;
+      for (double rpm : speeds) values.push_back(simulate(*x, rpm, run_noise, rng, handed));
+      ++handed;
+      running.emplace_back(*x, values);
+    }
+    ASSERT_FALSE(running.empty());
+    // oldest first: nothing to place with one set running past the start design means converged
+    if (!contradicted && running.size() == 1 && design.reported() > options.initial_points &&
+        design.proposed() < options.budget) {
+      for (SimulatedValue& v : running.front().second) v.value += 8.0;
+      contradicted = true;
+      design.report(running.front().first, running.front().second);
+      running.clear();
+      EXPECT_EQ(design.reopened(), 1);
+      EXPECT_LT(design.last_overlap(), options.stable_overlap);
+      EXPECT_FALSE(design.done());
+      handed_at_reopen = handed;
+      continue;
+    }
+    design.report(running.front().first, running.front().second);
+    running.erase(running.begin());
+  }
+  ASSERT_TRUE(contradicted) << "the design never converged with a set in flight";
+  EXPECT_GT(handed, handed_at_reopen) << "no set placed after the reopen";
+  std::printf("[reopen] reopened after %d sets, %d handed out in all; %s\n", handed_at_reopen, handed,
+              design.stop_reason().c_str());
+  EXPECT_NE(design.stop_reason(), "");
+}
+
 }  // namespace
 }  // namespace grancal::calibration
