@@ -45,12 +45,16 @@ class SequentialSource final : public PointSource {
     restoring_ = false;
     return true;
   }
-  // A resumed store past its start design is checked once, against all its finished sets,
-  // not against the start design's alone as when the start design finished.
+  // A resumed store past its start design is checked once, against all its finished sets, not
+  // against the start design's alone as when the start design finished. A stop is said here,
+  // once every stored set is back: while they come back, a set run after the one that
+  // converged may not have been handed over yet.
   void restored() override {
-    if (!unreached_pending_) return;
-    unreached_pending_ = false;
-    warn_unreached();
+    if (unreached_pending_) {
+      unreached_pending_ = false;
+      warn_unreached();
+    }
+    if (design_.done()) log::info("sequential design: {}", design_.stop_reason());
   }
   bool replays_incomplete() const override { return true; }
   void set_parallel(int runs_at_once) override {
@@ -107,7 +111,7 @@ class SequentialSource final : public PointSource {
     if (design_.reopened() > reopened)
       log::info("sequential design: set {}, placed before the region had stopped moving, moved it again (overlap {:.2f}, "
                 "surrogate share {:.2f}): the design goes on", set.point, design_.last_overlap(), design_.last_surrogate_share());
-    if (design_.done()) log::info("sequential design: {}", design_.stop_reason());
+    if (design_.done() && !restoring_) log::info("sequential design: {}", design_.stop_reason());
   }
   // A measured angle beyond every angle the start design (on --resume: the stored sets) reached
   // at that speed; where sets screened out past it at the screening speed did not run this speed
