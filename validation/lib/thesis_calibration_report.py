@@ -15,6 +15,7 @@
 """
 import json
 import math
+import os
 import re
 import sqlite3
 import sys
@@ -226,6 +227,7 @@ def plot(cal_json, db, png, title):
     the 68 and 95 % credible regions' boundaries, the most probable point, the runs (a set
     run at every speed, one screened out at one speed, one handed out with no run finished yet)
     and the thesis's two best fits."""
+    import shutil
     import subprocess
     import tempfile
     doc = read_json(cal_json)
@@ -278,7 +280,7 @@ splot "{t / 'grid.dat'}" using 1:2:4 with lines
 unset table
 reset
 set terminal pngcairo size 900,760 font ",11"
-set output "{png}"
+set output "{t / 'plot.png'}"
 set title "{title}"
 set xlabel "rolling friction (particles)"
 set ylabel "sliding friction (particles and walls)"
@@ -299,6 +301,9 @@ plot "{t / 'grid.dat'}" using 1:2:3 with image notitle, \
      "{t / 'thesis.dat'}" using 1:2 with points pt 3 ps 2 lw 2 lc rgb "#a50f15" title "thesis's best fits (Table 7)"
 """
         subprocess.run(["gnuplot"], input=gp, text=True, check=True)
+        # only a complete figure reaches png: copied beside it, then renamed over it
+        shutil.copyfile(t / "plot.png", f"{png}.tmp")
+        os.replace(f"{png}.tmp", png)
 
 
 def main(argv):
