@@ -264,16 +264,24 @@ struct OrderRun {
 
 enum class FinishOrder { oldest_first, newest_first, shuffled };
 
-OrderRun run_in_order(int batch, FinishOrder order) {
+// The measurements of the truth (0.5, 0.36) and the options of the batch tests below.
+SequentialProblem batch_problem() {
   SequentialProblem problem;
   problem.names = {"mu_r", "mu"};
   problem.bounds = {{0.0, 1.0}, {0.0, 1.0}};
   for (double rpm : speeds) problem.measurements.push_back({rpm, 0, slipping_drum_angle(0.5, 0.36, rpm), measured_u, 1.0});
+  return problem;
+}
+SequentialOptions batch_options(int batch) {
   SequentialOptions options;
   options.seed = 4;
   options.batch = batch;
-  options.grid = 21;  // coarser than the campaigns' 41: this test is about order, not resolution
-  SequentialDesign design(problem, options);
+  options.grid = 21;  // coarser than the campaigns' 41: these tests are about order, not resolution
+  return options;
+}
+
+OrderRun run_in_order(int batch, FinishOrder order) {
+  SequentialDesign design(batch_problem(), batch_options(batch));
   OrderRun r;
   Random shuffle(99);
   std::vector<std::pair<std::vector<double>, std::vector<SimulatedValue>>> running;
@@ -319,15 +327,8 @@ TEST(SequentialDesign, BatchesPlaceTheSameSetsWhicheverSetFinishesFirst) {
 // moving: the design reopens and places sets again, instead of stopping with an answer that
 // its last set has just moved (the thesis calibration's set 14, 2026-12-24: overlap 0.13).
 TEST(SequentialDesign, ASetRunAfterConvergenceThatMovesTheRegionReopensTheDesign) {
-  SequentialProblem problem;
-  problem.names = {"mu_r", "mu"};
-  problem.bounds = {{0.0, 1.0}, {0.0, 1.0}};
-  for (double rpm : speeds) problem.measurements.push_back({rpm, 0, slipping_drum_angle(0.5, 0.36, rpm), measured_u, 1.0});
-  SequentialOptions options;
-  options.seed = 4;
-  options.batch = 2;
-  options.grid = 21;
-  SequentialDesign design(problem, options);
+  const SequentialOptions options = batch_options(2);
+  SequentialDesign design(batch_problem(), options);
   std::vector<std::pair<std::vector<double>, std::vector<SimulatedValue>>> running;
   int handed = 0, handed_at_reopen = 0;
   bool contradicted = false;
