@@ -17,6 +17,7 @@ import json
 import math
 import os
 import re
+import signal
 import sqlite3
 import sys
 import tomllib
@@ -307,6 +308,8 @@ plot "{t / 'grid.dat'}" using 1:2:3 with image notitle, \
 
 
 def main(argv):
+    # `--status | head` closes the pipe early: stop quietly, as a shell tool does
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     if len(argv) == 3 and argv[1] == "status":
         status(argv[2])
     elif len(argv) == 6 and argv[1] == "section":
