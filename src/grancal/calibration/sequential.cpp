@@ -255,6 +255,7 @@ void SequentialDesign::enter(Set& set) {
   last_surrogate_share_ = surrogate_share(region);
   const bool sure = last_surrogate_share_ <= options_.max_surrogate_share;
   stable_ = last_overlap_ >= options_.stable_overlap && sure ? stable_ + 1 : 0;
+  entries_.push_back({reported_, last_overlap_, last_surrogate_share_, stable_});
   last_region_ = region;
   // A set of the batch placed before convergence that moves the region again (or leaves it to
   // the surrogate): the region had not stopped moving, and the design goes on.

@@ -87,6 +87,16 @@ class SequentialDesign {
   double last_overlap() const { return last_overlap_; }
   double last_surrogate_share() const { return last_surrogate_share_; }
   int reopened() const { return reopened_; }  // times a set run after convergence moved the region again
+  // One set past the start design entering the posterior (see "Stopping"): the 95 % region's
+  // overlap with the one before, the surrogate's share of its variance, and the sets in a row,
+  // this one included, that kept the region (0 when this one moved it). Several sets enter at
+  // once when one finishes after sets handed out later: each has its own entry.
+  struct Entry {
+    int set = 0;
+    double overlap = 0, surrogate_share = 1;
+    int stable_in_a_row = 0;
+  };
+  const std::vector<Entry>& entries() const { return entries_; }
   // The posterior of the sets reported so far (fitted on demand); nullopt before any value.
   const Posterior* posterior();
 
@@ -119,6 +129,7 @@ class SequentialDesign {
   int converged_after_ = 0;
   int reopened_ = 0;
   double last_overlap_ = 0, last_surrogate_share_ = 1;
+  std::vector<Entry> entries_;
   std::vector<bool> last_region_;
   RegimeSurrogate surrogate_;
   std::optional<Posterior> posterior_;

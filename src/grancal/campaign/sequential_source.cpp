@@ -93,6 +93,7 @@ class SequentialSource final : public PointSource {
     if (values.empty()) log::warn("sequential design: set {} has no successful run", set.point);
     for (const RunRecord& r : records) all_.push_back(r);
     const int before = design_.reported();
+    const std::size_t entered = design_.entries().size();
     const int reopened = design_.reopened();
     design_.report(set.values, values);
     const int after = design_.reported();
@@ -104,10 +105,20 @@ class SequentialSource final : public PointSource {
     if (after == before)
       log::info("sequential design: set {} done; it enters the posterior once the sets handed out before it have finished",
                 set.point);
-    else if (after > start)
-      log::info("sequential design: set {} done ({} of at most {} in the posterior); 95 % region overlap with the previous "
-                "{:.2f}, surrogate share of its variance {:.2f}", set.point, after, spec_.design.budget,
-                design_.last_overlap(), design_.last_surrogate_share());
+    // one line per set entering the posterior: a set that waited for this one enters with it
+    const calibration::SequentialOptions rule = options(spec_);
+    for (std::size_t k = entered; k < design_.entries().size(); ++k) {
+      const calibration::SequentialDesign::Entry& e = design_.entries()[k];
+      const std::string why = e.stable_in_a_row > 0           ? std::string()
+                              : e.overlap < rule.stable_overlap ? fmt::format(" (overlap below {:g})", rule.stable_overlap)
+                                                                : fmt::format(" (share above {:g})", rule.max_surrogate_share);
+      log::info("sequential design: set {} done ({} of at most {} in the posterior{}); 95 % region overlap with the "
+                "previous {:.2f}, surrogate share of its variance {:.2f}; {} of the {} sets in a row that must keep the "
+                "region{}",
+                e.set, e.set, spec_.design.budget,
+                e.set == set.point ? std::string() : fmt::format(", entering with set {}, which it waited for", set.point),
+                e.overlap, e.surrogate_share, e.stable_in_a_row, rule.stable_sets, why);
+    }
     if (design_.reopened() > reopened)
       log::info("sequential design: set {}, placed before the region had stopped moving, moved it again (overlap {:.2f}, "
                 "surrogate share {:.2f}): the design goes on", set.point, design_.last_overlap(), design_.last_surrogate_share());

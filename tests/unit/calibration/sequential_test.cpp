@@ -260,6 +260,8 @@ struct OrderRun {
   std::vector<std::vector<double>> proposed;
   std::string stop;
   double credibility = 1;
+  std::vector<SequentialDesign::Entry> entries;
+  int reported = 0;
 };
 
 enum class FinishOrder { oldest_first, newest_first, shuffled };
@@ -301,6 +303,8 @@ OrderRun run_in_order(int batch, FinishOrder order) {
     running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
   }
   r.stop = design.stop_reason();
+  r.entries = design.entries();
+  r.reported = design.reported();
   if (const Posterior* post = design.posterior()) r.credibility = post->credibility({0.5, 0.36});
   return r;
 }
@@ -320,6 +324,33 @@ TEST(SequentialDesign, BatchesPlaceTheSameSetsWhicheverSetFinishesFirst) {
     std::printf("[order] batch %d: %zu sets, credibility of the truth %.3f; %s\n", batch, oldest.proposed.size(),
                 oldest.credibility, oldest.stop.c_str());
   }
+}
+
+// When a set finishes after one handed out later, both enter the posterior at once; each gets
+// its own entry (the thesis calibration's console once showed only the last of two, and so one
+// stable set of the three it needs too few). The entries count the stable sets in a row as
+// "Stopping" says, and the design converged at the entry where that count reached stable_sets.
+TEST(SequentialDesign, EverySetEnteringThePosteriorHasItsOwnEntry) {
+  const SequentialOptions options = batch_options(2);
+  const OrderRun r = run_in_order(2, FinishOrder::newest_first);
+  ASSERT_EQ(static_cast<int>(r.entries.size()), r.reported - options.initial_points);
+  int stable = 0, converged_at = 0;  // the set at which the design last converged (after a reopen, anew)
+  for (std::size_t k = 0; k < r.entries.size(); ++k) {
+    const SequentialDesign::Entry& e = r.entries[k];
+    EXPECT_EQ(e.set, options.initial_points + 1 + static_cast<int>(k));
+    EXPECT_GE(e.overlap, 0.0);
+    EXPECT_LE(e.overlap, 1.0);
+    stable = e.overlap >= options.stable_overlap && e.surrogate_share <= options.max_surrogate_share ? stable + 1 : 0;
+    EXPECT_EQ(e.stable_in_a_row, stable) << "set " << e.set;
+    if (stable == 0) converged_at = 0;
+    if (converged_at == 0 && stable >= options.stable_sets && static_cast<int>(k) + 1 >= options.min_sequential)
+      converged_at = e.set;
+  }
+  ASSERT_NE(converged_at, 0) << r.stop;
+  EXPECT_NE(r.stop.find("stopped moving"), std::string::npos) << r.stop;
+  // the sets handed out before convergence still ran and kept the region
+  EXPECT_GE(r.entries.back().stable_in_a_row, options.stable_sets);
+  EXPECT_LE(r.reported - converged_at, options.batch - 1);
 }
 
 // With a batch of 2, the set placed before the design converged still runs. If its angles
