@@ -251,11 +251,9 @@ void SequentialDesign::enter(Set& set) {
   refit();
   if (!posterior_) return;
   const std::vector<bool> region = posterior_->region(0.95);
-  last_overlap_ = overlap(region, last_region_);
-  last_surrogate_share_ = surrogate_share(region);
-  const bool sure = last_surrogate_share_ <= options_.max_surrogate_share;
-  stable_ = last_overlap_ >= options_.stable_overlap && sure ? stable_ + 1 : 0;
-  entries_.push_back({reported_, last_overlap_, last_surrogate_share_, stable_});
+  const double kept = overlap(region, last_region_), share = surrogate_share(region);
+  stable_ = kept >= options_.stable_overlap && share <= options_.max_surrogate_share ? stable_ + 1 : 0;
+  entries_.push_back({reported_, kept, share, stable_});
   last_region_ = region;
   // A set of the batch placed before convergence that moves the region again (or leaves it to
   // the surrogate): the region had not stopped moving, and the design goes on.
@@ -265,7 +263,7 @@ void SequentialDesign::enter(Set& set) {
   }
   if (!converged_ && stable_ >= options_.stable_sets && sequential_reported_ >= options_.min_sequential) {
     converged_ = true;
-    converged_share_ = last_surrogate_share_;
+    converged_share_ = share;
     converged_after_ = reported_;
   }
 }

@@ -84,8 +84,9 @@ class SequentialDesign {
   int reported() const { return reported_; }  // sets in the posterior (finished, in order)
   int pending() const;  // handed out, not finished
   void set_batch(int batch);
-  double last_overlap() const { return last_overlap_; }
-  double last_surrogate_share() const { return last_surrogate_share_; }
+  // of the last set that entered the posterior past the start design (entries() below)
+  double last_overlap() const { return entries_.empty() ? 0 : entries_.back().overlap; }
+  double last_surrogate_share() const { return entries_.empty() ? 1 : entries_.back().surrogate_share; }
   int reopened() const { return reopened_; }  // times a set run after convergence moved the region again
   // One set past the start design entering the posterior (see "Stopping"): the 95 % region's
   // overlap with the one before, the surrogate's share of its variance, and the sets in a row,
@@ -128,7 +129,6 @@ class SequentialDesign {
   double converged_share_ = 1;  // the surrogate share and the sets reported when it converged
   int converged_after_ = 0;
   int reopened_ = 0;
-  double last_overlap_ = 0, last_surrogate_share_ = 1;
   std::vector<Entry> entries_;
   std::vector<bool> last_region_;
   RegimeSurrogate surrogate_;
