@@ -112,22 +112,32 @@ def missing_cell(d, point, rpm, by_rpm):
 
 
 def status(d):
+    print("\n".join(runs_table(d)))
+    # the sequential design's state: its last report of a set entering the posterior, and why it stopped
+    design = [line for line in read_lines(Path(d) / "console.log")
+              if re.match(r"sequential design: (set \d+ done \(|the 95 % credible region|budget of)", line)]
+    if design:
+        print(f"\nDesign, last reported (console.log): {design[-1].removeprefix('sequential design: ')}")
+
+
+def runs_table(d):
+    """The campaign's runs so far as lines: a summary line, then a Markdown table with a row
+    per parameter set handed out and a column per speed."""
     rows = store_runs(Path(d) / "campaign.sqlite")
     sets = {}
     for run, point, rpm, params, st, mean, se, regime, sim, wall, msg in rows:
         sets.setdefault(point, (json.loads(params), []))[1].append((rpm, st, mean, se, regime, sim, wall, msg))
     speeds = sorted({r[2] for r in rows})
     if not rows:
-        print("no run has finished yet")
-        return
+        return ["no run has finished yet"]
     conditions, screen = campaign()
     full = sum(1 for p in sets.values() if len(p[1]) == len(conditions))
     screened = sum(1 for p in sets.values() if len(p[1]) < len(conditions) and screened_out(p[1], conditions, screen))
-    print(f"{len(rows)} runs finished in {len(sets)} parameter sets ({full} complete with every speed"
+    out = [f"{len(rows)} runs finished in {len(sets)} parameter sets ({full} complete with every speed"
           + (f", {screened} complete at {screen[0]:g} rpm alone, screened out" if screen else "")
-          + f"), {sum(r[9] or 0 for r in rows) / 3600:.1f} run-hours")
-    print("| set | rolling, static | " + " | ".join(f"{s:g} rpm" for s in speeds) + " |")
-    print("|---|---|" + "---|" * len(speeds))
+          + f"), {sum(r[9] or 0 for r in rows) / 3600:.1f} run-hours",
+           "| set | rolling, static | " + " | ".join(f"{s:g} rpm" for s in speeds) + " |",
+           "|---|---|" + "---|" * len(speeds)]
     # sets handed out whose runs have not finished
     for point, params in handed_sets(Path(d) / "campaign.sqlite"):
         sets.setdefault(point, (json.loads(params), []))
@@ -142,13 +152,9 @@ def status(d):
                 cells.append(f"failed: {r[7]}")
             else:
                 cells.append(f"{number(r[2])} +- {number(r[3])} ({r[4] or '-'}; {number(r[5])} s, {number(r[6] / 60, 0)} min)")
-        print(f"| {point} | {params.get('rolling', float('nan')):.3f}, {params.get('static', float('nan')):.3f} | "
+        out.append(f"| {point} | {params.get('rolling', float('nan')):.3f}, {params.get('static', float('nan')):.3f} | "
               + " | ".join(cells) + " |")
-    # the sequential design's state: its last report of a set entering the posterior, and why it stopped
-    design = [line for line in read_lines(Path(d) / "console.log")
-              if re.match(r"sequential design: (set \d+ done \(|the 95 % credible region|budget of)", line)]
-    if design:
-        print(f"\nDesign, last reported (console.log): {design[-1].removeprefix('sequential design: ')}")
+    return out
 
 
 def read_lines(path):
@@ -194,13 +200,13 @@ def section(d, commit, machine, command):
         "",
         f"- **{sets} parameter sets, {len(rows)} runs** ({failed} failed), {run_h:.1f} run-hours, "
         f"{wall_h:.1f} h of wall time over all invocations; design: {stop_reason(d / 'console.log')}.",
-        f"- MAP: rolling {number(mp['rolling'])}, static {number(mp['static'])}; correlation {corr:+.2f}; "
+        f"- MAP: rolling {number(mp['rolling'], 3)}, static {number(mp['static'], 3)}; correlation {corr:+.2f}; "
         f"95 % region {100 * post['region_95']['share_of_box']:.1f} % of the box.",
     ]
     for p in ("rolling", "static"):
         m = marg[p]
-        out.append(f"- {p}: 68 % {number(m['interval_68'][0])}-{number(m['interval_68'][1])}, "
-                   f"95 % {number(m['interval_95'][0])}-{number(m['interval_95'][1])}")
+        out.append(f"- {p}: 68 % {number(m['interval_68'][0], 3)}-{number(m['interval_68'][1], 3)}, "
+                   f"95 % {number(m['interval_95'][0], 3)}-{number(m['interval_95'][1], 3)}")
     words = analysis.get("identifiability", {})
     png = Path(__file__).resolve().parents[2] / "docs" / "validation" / "thesis-calibration.png"
     plot(d / "calibration.json", d / "campaign.sqlite", png, f"The thesis calibration: posterior of {len(rows)} runs in {sets} sets")
@@ -210,16 +216,26 @@ def section(d, commit, machine, command):
     out += ["", "**The thesis's best fits asked** (`grancal calibrate --credibility`; inside the 95 % region below 0.95):", ""]
     for fit, label in THESIS_FITS:
         c = read_json(d / f"credibility-{re.sub('[=,]', '_', fit)}.json")["credibility"]
-        out.append(f"- rolling, static = {label}: credibility **{c:.3f}**")
+        out.append(f"- rolling, static = {label}: credibility **{c:.4f}**")
     out += ["", "**Per speed, beside Table 7** (the run closest to each measured angle):", "",
-            "| rpm | measured | thesis: rolling, static -> simulated | grancal: rolling, static -> simulated (run) |",
+            "| rpm | measured | thesis: rolling, static -> simulated | grancal: rolling, static -> simulated (set) |",
             "|---|---|---|---|"]
     for b in analysis.get("per_condition_best", []):
         rpm = int(round(b["condition"]))
         t = TABLE7.get(rpm)
         thesis = f"{t[1]:g}, {t[2]:g} -> {t[3]:.2f}" if t else "-"
-        out.append(f"| {rpm} | {b['measured']:.2f} | {thesis} | {number(b['params']['rolling'])}, "
-                   f"{number(b['params']['static'])} -> {b['simulated']:.2f} ({b['run']}) |")
+        out.append(f"| {rpm} | {b['measured']:.2f} | {thesis} | {number(b['params']['rolling'], 3)}, "
+                   f"{number(b['params']['static'], 3)} -> {b['simulated']:.2f} ({b['run']}) |")
+    best = analysis.get("best_overall")
+    if best:
+        out += ["", f"**The best single set over all speeds** (the surrogate's minimiser of the misfit to all five "
+                f"angles): rolling {number(best['params']['rolling'], 3)}, static {number(best['params']['static'], 3)}.", "",
+                "| rpm | measured | predicted +- sd | within the measurement's uncertainty |", "|---|---|---|---|"]
+        for c in best.get("per_condition", []):
+            out.append(f"| {c['condition']:g} | {c['measured']:.2f} | {c['predicted']:.2f} +- {c['predicted_sd']:.2f} | "
+                       f"{'yes' if c['within_uncertainty'] else 'no'} |")
+    out += ["", "**Every run** (angle +- standard error in deg, the regime, simulated and wall time; "
+            "`validation/thesis-calibration --status`):", ""] + runs_table(d)
     print("\n".join(out))
 
 
