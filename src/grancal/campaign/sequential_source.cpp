@@ -112,12 +112,18 @@ class SequentialSource final : public PointSource {
       const std::string why = e.stable_in_a_row > 0           ? std::string()
                               : e.overlap < rule.stable_overlap ? fmt::format(" (overlap below {:g})", rule.stable_overlap)
                                                                 : fmt::format(" (share above {:g})", rule.max_surrogate_share);
+      // past the rule's count (a set handed out before convergence, entering after it) the count goes on
+      const std::string count =
+          e.stable_in_a_row > rule.stable_sets
+              ? fmt::format("{} sets in a row have kept the region, where the rule asks for {}", e.stable_in_a_row,
+                            rule.stable_sets)
+              : fmt::format("{} of the {} sets in a row that must keep the region{}", e.stable_in_a_row,
+                            rule.stable_sets, why);
       log::info("sequential design: set {} done ({} of at most {} in the posterior{}); 95 % region overlap with the "
-                "previous {:.2f}, surrogate share of its variance {:.2f}; {} of the {} sets in a row that must keep the "
-                "region{}",
+                "previous {:.2f}, surrogate share of its variance {:.2f}; {}",
                 e.set, e.set, spec_.design.budget,
                 e.set == set.point ? std::string() : fmt::format(", entering with set {}, which it waited for", set.point),
-                e.overlap, e.surrogate_share, e.stable_in_a_row, rule.stable_sets, why);
+                e.overlap, e.surrogate_share, count);
     }
     if (design_.reopened() > reopened)
       log::info("sequential design: set {}, placed before the region had stopped moving, moved it again (overlap {:.2f}, "
